@@ -1,0 +1,45 @@
+// Error: the one exception type for bad input, bad options and refused resources.
+// Each error has a named kind (see spec/errors.md), the file and the element indices it concerns.
+// Library code throws it; only the CLI turns it into a message and an exit code.
+#pragma once
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hexref {
+
+enum class ErrorKind {
+  // Reading (exit 2)
+  Unreadable, EmptyInput, Truncated, Garbage, UnsupportedFormat, NonFinite,
+  // Surface validation (exit 2)
+  DegenerateTriangle, OpenSurface, NonManifoldEdge, NonManifoldVertex, NonOrientable,
+  SelfIntersection, ObjectsIntersect, OutsideDomain,
+  // Usage (exit 2)
+  BadOption,
+  // Resources (exit 3)
+  ResourceLimit,
+  // Internal failure of a stage (exit 1): an invariant that the construction should guarantee did not hold
+  InvariantViolated,
+  // I/O on output (exit 2)
+  WriteFailed,
+};
+
+const char* error_kind_name(ErrorKind kind);  // e.g. "non-manifold-edge"
+int exit_code_for(ErrorKind kind);            // 1, 2 or 3
+
+class Error : public std::runtime_error {
+ public:
+  Error(ErrorKind kind, std::string message, std::string file = {}, std::vector<int64_t> elements = {});
+  ErrorKind kind() const { return kind_; }
+  const std::string& file() const { return file_; }
+  const std::vector<int64_t>& elements() const { return elements_; }
+  int exit_code() const { return exit_code_for(kind_); }
+
+ private:
+  ErrorKind kind_;
+  std::string file_;
+  std::vector<int64_t> elements_;
+};
+
+}  // namespace hexref

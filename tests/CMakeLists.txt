@@ -1,0 +1,18 @@
+include(GoogleTest)
+# One test executable per source folder (tests/<folder>/*.cpp), so an edit rebuilds one small binary.
+file(GLOB HEXREF_TEST_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${HEXREF_TEST_DIRS})
+  get_filename_component(name ${dir} NAME)
+  if(IS_DIRECTORY ${dir} AND NOT name STREQUAL "support")
+    file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+    if(sources)
+      add_executable(test_${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
+      target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+      target_link_libraries(test_${name} PRIVATE hexref_lib GTest::gtest GTest::gtest_main)
+      target_compile_definitions(test_${name} PRIVATE HEXREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                 HEXREF_BINARY="$<TARGET_FILE:hexref>")
+      add_dependencies(test_${name} hexref)
+      gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+    endif()
+  endif()
+endforeach()
