@@ -1,0 +1,78 @@
+// The pipeline of `hexref mesh` from the cuboid scaffold (paper 3.3): octree (S23-S26), tolerance (S27),
+// recursive tri-linear splitting (S29-S33, S40), vertex classification (S34), the final split with the
+// boundary-cell case table (S35-S38), then the invariants after the stages (spec/invariants.md).
+// Library code: no printing; progress goes to an optional callback.
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/hex_mesh.h"
+#include "core/invariant_report.h"
+#include "core/surface.h"
+#include "invariants/mesh_invariants.h"
+#include "subdivide/cell_tree.h"
+#include "subdivide/final_split.h"
+#include "subdivide/tolerance.h"
+#include "subdivide/vertex_classification.h"
+
+namespace hexref {
+
+enum class CheckLevel { Cheap, Full };
+
+struct MeshOptions {
+  double tolerance = 0;  // model units; 0 = use levels
+  int levels = 6;
+  ToleranceRounding rounding = ToleranceRounding::Linear;
+  SplitMode split = SplitMode::Adaptive;
+  FinalSplitOptions final_split;
+  CheckLevel check = CheckLevel::Cheap;
+};
+
+struct PipelineInput {
+  std::vector<SurfaceObject> objects;   // validated and oriented
+  std::vector<int> nesting_depth;       // per object
+  std::vector<int64_t> euler;           // per object, of the input surface
+  std::vector<double> volume;           // per object, exact signed volume rounded to double
+  Box3 domain;
+};
+
+struct StageTiming {
+  std::string stage;
+  double seconds = 0;
+};
+
+struct RegionVolume {
+  int region = 0;
+  double mesh = 0;      // sum of its hex volumes
+  double exact = 0;     // exact volume of the input region (object minus its children; exterior: box minus objects)
+};
+
+struct MeshResult {
+  HexMesh mesh;
+  RoundedTolerance tolerance;
+  Box3 domain;
+  std::vector<int> parent_region;  // per object
+  CellTreeStats tree;
+  ClassificationStats classification;
+  FinalSplitStats final_split;
+  std::vector<InvariantReport> invariants;
+  std::vector<InterfaceTopology> interfaces;
+  std::vector<RegionVolume> region_volumes;
+  double max_distance_mesh_to_surface = 0;
+  double max_distance_surface_to_mesh = 0;
+  int64_t inverted = 0;
+  double min_scaled_jacobian = 0;
+  std::vector<StageTiming> timings;
+  bool ok() const {
+    for (const auto& r : invariants)
+      if (!r.ok()) return false;
+    return true;
+  }
+};
+
+using ProgressCallback = std::function<void(const std::string& stage)>;
+
+MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& options, const ProgressCallback& progress);
+
+}  // namespace hexref

@@ -1,0 +1,20 @@
+// Corner Jacobians and the scaled Jacobian of a hex (paper S53-S54, Verdict's definitions, VTK order).
+// The scaled Jacobian of a corner is det[e1,e2,e3] / (|e1||e2||e3|) with e_i the edges to its 3 neighbours;
+// the hex's value is the minimum over its 8 corners (Verdict adds the centre; see spec/quality.md). A corner
+// with a zero-length edge gets -1 (degenerate is never reported as good).
+// Arithmetic: floating point (a measurement); inversion counts use exact orient3d.
+#pragma once
+#include "core/hex_mesh.h"
+
+namespace hexref {
+
+double scaled_jacobian(const HexMesh& mesh, size_t hex);
+
+struct JacobianSummary {
+  int64_t inverted = 0;  // hexes with a corner determinant <= 0 (exact)
+  double min_scaled_jacobian = 1;
+  double mean_scaled_jacobian = 0;
+};
+JacobianSummary summarize_jacobians(const HexMesh& mesh);
+
+}  // namespace hexref

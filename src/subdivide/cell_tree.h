@@ -1,0 +1,63 @@
+// Paper steps S29, S32, S33, S40: the hierarchical cell tree of recursive tri-linear splitting, started from
+// the domain cuboid (S22). A cell at tree level l spans 2^(levels-l) lattice units per axis.
+//
+// Splitting stops one level above the element level: the last split is the final midpoint split of
+// mesh_builder, whose topology comes from the boundary-cell case table (S37).
+// Adaptive mode splits only boundary cells (S29: the closed cell meets a triangle, decided exactly) and then
+// restores the 2:1 rule across faces, edges and corners (beyond the paper: it keeps every hanging node a
+// plain edge midpoint or face centre). Uniform mode splits every cell.
+// Arithmetic: decisions by the exact triangle-box test of the surface index; lattice integers otherwise.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "subdivide/lattice.h"
+
+namespace hexref {
+
+enum class SplitMode { Adaptive, Uniform };
+
+struct Cell {
+  LatticeIndex origin;       // lattice coordinates of corner 0
+  uint8_t level = 0;
+  int32_t first_child = -1;  // children are first_child .. first_child+7, octant order (x fastest)
+  bool boundary = false;     // S29: the closed cell meets the surface (set on the cells the split visited)
+  bool is_leaf() const { return first_child < 0; }
+};
+
+struct CellTreeStats {
+  int64_t cells = 0, leaves = 0, boundary_leaves = 0, balance_splits = 0;
+  std::vector<int64_t> leaves_per_level;
+};
+
+class CellTree {
+ public:
+  // meets_surface(lo, hi) decides S29 for the closed box of lattice points lo..hi.
+  using BoxPredicate = std::function<bool(LatticeIndex lo, LatticeIndex hi)>;
+
+  CellTree(const Lattice& lattice, SplitMode mode, const BoxPredicate& meets_surface);
+
+  const Lattice& lattice() const { return lattice_; }
+  int leaf_level() const { return lattice_.levels() - 1; }  // deepest tree level
+  const std::vector<Cell>& cells() const { return cells_; }
+  const std::vector<int32_t>& leaves() const { return leaves_; }  // deterministic order (depth-first, octant order)
+  uint32_t size_of(const Cell& c) const { return 1u << (lattice_.levels() - c.level); }
+  LatticeIndex corner(const Cell& c, int vtk_corner) const;
+  // The leaf containing lattice point p (points on shared faces go to the cell with the larger origin).
+  int32_t locate(LatticeIndex p) const;
+  const CellTreeStats& stats() const { return stats_; }
+
+ private:
+  void split(int32_t cell);
+  void refine(const BoxPredicate& meets_surface, SplitMode mode);
+  void balance();
+  void collect_leaves();
+
+  Lattice lattice_;
+  std::vector<Cell> cells_;
+  std::vector<int32_t> leaves_;
+  CellTreeStats stats_;
+};
+
+}  // namespace hexref

@@ -1,0 +1,40 @@
+// The last tri-linear split (paper S30, S31, S35-S38): every leaf cell becomes hexahedra.
+// A leaf whose corners all lie in one region is split 2x2x2 at lattice points. A leaf whose corners lie in
+// two regions is cut along the marching-cubes surface of the object between them (boundary_cell.h) and each
+// piece is midpoint-subdivided (midpoint_subdivision.h). Every derived point is keyed combinatorially
+// (lattice key, or the sorted ids of the entity it comes from), so no vertex is ever created twice and
+// neighbouring cells split shared faces identically: the mesh conforms by construction.
+//
+// Arithmetic: cut-point positions are floating point, clamped to [clamp, 1-clamp] of their cell edge so that
+// no sliver is made; the orientation of every hex made from a piece is checked exactly (orient3d on the
+// written doubles) and a failing piece retries with another centre.
+#pragma once
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "core/hex_mesh.h"
+#include "octree/surface_index.h"
+#include "subdivide/cell_tree.h"
+#include "subdivide/vertex_classification.h"
+
+namespace hexref {
+
+struct FinalSplitOptions {
+  double cut_clamp = 0.1;  // cut points stay within [clamp, 1 - clamp] of their cell edge
+};
+
+struct FinalSplitStats {
+  int64_t plain_cells = 0, cut_cells = 0, pieces = 0;
+  int64_t hidden_boundary_cells = 0;   // meet the surface but all corners in one region (MC case 0)
+  int64_t multi_surface_cells = 0;     // corners in regions no single surface separates (refused: error)
+  int64_t tunnel_suspects = 0;         // the trilinear interpolant may join two pieces (S38 split candidates)
+  int64_t centre_retries = 0;          // pieces whose first centre inverted a corner
+  int64_t inverted_pieces = 0;         // pieces no centre could make positive
+  std::map<std::string, int64_t> cases;  // MC33 case id -> cells
+};
+
+HexMesh build_final_mesh(const CellTree& tree, const SurfaceIndex& surfaces, const CornerField& corners,
+                         const FinalSplitOptions& options, FinalSplitStats& stats);
+
+}  // namespace hexref

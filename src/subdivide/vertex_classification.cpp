@@ -1,0 +1,46 @@
+#include "subdivide/vertex_classification.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+
+namespace hexref {
+
+CornerField classify_leaf_corners(const CellTree& tree, const SurfaceIndex& surfaces, double band,
+                                  ClassificationStats& stats) {
+  CornerField field;
+  std::vector<uint64_t> keys;
+  keys.reserve(tree.leaves().size() * 2);
+  for (int32_t leaf : tree.leaves())
+    for (int c = 0; c < 8; ++c) keys.push_back(Lattice::key(tree.corner(tree.cells()[leaf], c)));
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  field.points.resize(keys.size());
+  field.data.resize(keys.size());
+  field.index.reserve(keys.size());
+  for (size_t i = 0; i < keys.size(); ++i) {
+    const uint64_t k = keys[i];
+    field.points[i] = {uint32_t(k >> 42), uint32_t((k >> 21) & 0x1fffff), uint32_t(k & 0x1fffff)};
+    field.index.emplace(k, static_cast<uint32_t>(i));
+  }
+  const Lattice& lattice = tree.lattice();
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, keys.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i != r.end(); ++i) {
+      const Vec3 p = lattice.point(field.points[i]);
+      CornerData& d = field.data[i];
+      d.region = surfaces.region_of(p);
+      const Sign s = surfaces.compare_distance(p, band);
+      d.vclass = s != Sign::Positive ? VertexClass::Boundary : (d.region != 0 ? VertexClass::In : VertexClass::Out);
+      d.distance = surfaces.distance(p);
+    }
+  });
+  stats.vertices = static_cast<int64_t>(keys.size());
+  for (const CornerData& d : field.data) {
+    if (d.vclass == VertexClass::Boundary) ++stats.boundary;
+    else if (d.vclass == VertexClass::In) ++stats.in;
+    else ++stats.out;
+  }
+  return field;
+}
+
+}  // namespace hexref

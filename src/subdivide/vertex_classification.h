@@ -1,0 +1,38 @@
+// Paper step S34: every lattice vertex of the leaf cells is classified. Its region (the innermost object
+// containing it) decides the cut of boundary cells; its class IN / OUT / BOUNDARY (|d| <= w, inclusive)
+// is the paper's tolerance band, reported and used by the all-boundary rule (S36).
+//
+// Arithmetic: region and class are exact (SurfaceIndex); the distance magnitude is floating point and only
+// feeds the face decider and the report. Parallel over vertices with results written by index:
+// deterministic for any thread count.
+#pragma once
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "octree/surface_index.h"
+#include "subdivide/cell_tree.h"
+
+namespace hexref {
+
+struct CornerData {
+  int32_t region = 0;
+  VertexClass vclass = VertexClass::Out;
+  double distance = 0;  // floating point |d|
+};
+
+struct CornerField {
+  std::unordered_map<uint64_t, uint32_t> index;  // lattice key -> position in `data`
+  std::vector<LatticeIndex> points;               // sorted by key
+  std::vector<CornerData> data;
+  const CornerData& at(LatticeIndex p) const { return data[index.at(Lattice::key(p))]; }
+};
+
+struct ClassificationStats {
+  int64_t vertices = 0, in = 0, out = 0, boundary = 0;
+};
+
+CornerField classify_leaf_corners(const CellTree& tree, const SurfaceIndex& surfaces, double band,
+                                  ClassificationStats& stats);
+
+}  // namespace hexref
