@@ -29,6 +29,7 @@ struct SurfaceObject {
   std::string file;
   int component = 0;                   // index of the component inside its file (0-based, in order of first triangle)
   std::vector<int64_t> source_triangle; // for each triangle, its index in the file
+  std::vector<int64_t> source_vertex;   // for each vertex, its index in the file (messages name file indices)
   SurfaceMesh mesh;
 };
 

@@ -1,0 +1,23 @@
+// Paper step S5: the bounding rectilinear domain Omega.
+// Arithmetic: doubles; the grown box is nudged outward (nextafter) where rounding would otherwise leave it
+// touching the input, so that the strict containment checked by check_inside_domain holds.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/surface.h"
+#include "core/vec3.h"
+
+namespace hexref {
+
+// The bounding box of all vertices grown by margin * (the box's longest side) on every side. The margin is
+// relative to the LONGEST side, not per axis, so that a flat input (one side zero) still gets a thick
+// domain. (The default margin is the CLI's business.) Throws BadOption unless margin is finite and > 0,
+// EmptyInput when there is no vertex.
+Box3 domain_from_margin(const std::vector<SurfaceObject>& objects, double margin);
+
+// Parses "x0,y0,z0,x1,y1,z1" (spaces around numbers allowed). Throws BadOption on bad syntax, non-finite
+// values, or unless x0 < x1, y0 < y1 and z0 < z1.
+Box3 parse_domain(const std::string& text);
+
+}  // namespace hexref
