@@ -1,0 +1,107 @@
+#include "report/json_values.h"
+
+namespace hexref {
+
+namespace {
+nlohmann::json vec(const Vec3& p) { return {p.x, p.y, p.z}; }
+}  // namespace
+
+nlohmann::json objects_json(const LoadedInput& input, const std::vector<std::string>& read_notes) {
+  nlohmann::json objects = nlohmann::json::array();
+  for (size_t k = 0; k < input.objects.size(); ++k) {
+    const auto& t = input.info[k].topology;
+    const auto& o = input.info[k].orientation;
+    objects.push_back({{"id", k + 1},
+                       {"file", input.objects[k].file},
+                       {"component", input.objects[k].component},
+                       {"triangles", t.triangles},
+                       {"vertices", t.vertices},
+                       {"edges", t.edges},
+                       {"euler", t.euler},
+                       {"genus", t.genus},
+                       {"volume", t.signed_volume},
+                       {"volume_exact", t.signed_volume_exact.get_str()},
+                       {"bbox", {vec(t.bbox.lo), vec(t.bbox.hi)}},
+                       {"nesting_depth", o.nesting_depth},
+                       {"repairs",
+                        {{"triangles_flipped_for_consistency", o.triangles_flipped_for_consistency},
+                         {"flipped_outward", o.flipped_globally}}}});
+  }
+  return {{"read", read_notes}, {"objects", objects}, {"checks_passed", input.validation.checks_passed}};
+}
+
+nlohmann::json invariant_json(const InvariantReport& r) {
+  nlohmann::json examples = nlohmann::json::array();
+  for (const auto& e : r.examples) examples.push_back({{"element", e.element}, {"detail", e.detail}});
+  return {{"id", r.id}, {"description", r.description}, {"ok", r.ok()}, {"checked", r.checked},
+          {"violations", r.violations}, {"examples", examples}};
+}
+
+nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std::string>& read_notes,
+                                const MeshResult& result, const nlohmann::json& parameters) {
+  nlohmann::json report;
+  report["hexref_version"] = HEXREF_VERSION;
+  report["input"] = objects_json(input, read_notes);
+  nlohmann::json p = parameters;
+  p["tolerance"] = result.tolerance.requested;
+  p["tolerance_rounded"] = result.tolerance.rounded;
+  p["tolerance_relative"] = result.tolerance.relative;
+  p["levels"] = result.tolerance.levels;
+  p["domain"] = {vec(result.domain.lo), vec(result.domain.hi)};
+  p["band"] = result.tolerance.rounded;
+  report["parameters"] = p;
+
+  std::map<std::string, int64_t> regions;
+  for (int32_t r : result.mesh.region) ++regions[std::to_string(r)];
+  report["mesh"] = {{"vertices", result.mesh.vertices.size()},
+                    {"hexes", result.mesh.hexes.size()},
+                    {"hanging_nodes", result.mesh.hanging.size()},
+                    {"regions", regions}};
+  const auto& t = result.tree;
+  const auto& s = result.final_split;
+  report["subdivision"] = {{"cells", t.cells},
+                           {"leaves", t.leaves},
+                           {"boundary_leaves", t.boundary_leaves},
+                           {"balance_splits", t.balance_splits},
+                           {"leaves_per_level", t.leaves_per_level},
+                           {"vertex_classes",
+                            {{"vertices", result.classification.vertices},
+                             {"in", result.classification.in},
+                             {"out", result.classification.out},
+                             {"boundary", result.classification.boundary}}},
+                           {"plain_cells", s.plain_cells},
+                           {"cut_cells", s.cut_cells},
+                           {"pieces", s.pieces},
+                           {"hidden_boundary_cells", s.hidden_boundary_cells},
+                           {"tunnel_suspects", s.tunnel_suspects},
+                           {"centre_retries", s.centre_retries},
+                           {"inverted_pieces", s.inverted_pieces},
+                           {"mc33_cases", s.cases}};
+  report["quality"] = {{"inverted", result.inverted}, {"min_scaled_jacobian", result.min_scaled_jacobian}};
+  nlohmann::json volumes = nlohmann::json::array();
+  for (const auto& v : result.region_volumes)
+    volumes.push_back({{"region", v.region}, {"mesh", v.mesh}, {"exact", v.exact},
+                       {"relative_error", v.exact != 0 ? (v.mesh - v.exact) / v.exact : 0.0}});
+  report["accuracy"] = {{"max_distance_mesh_to_surface", result.max_distance_mesh_to_surface},
+                        {"max_distance_surface_to_mesh", result.max_distance_surface_to_mesh},
+                        {"region_volumes", volumes}};
+  nlohmann::json interfaces = nlohmann::json::array();
+  for (const auto& i : result.interfaces)
+    interfaces.push_back({{"object", i.object + 1}, {"quads", i.faces}, {"vertices", i.vertices}, {"edges", i.edges},
+                          {"euler", i.euler}, {"components", i.components}, {"manifold", i.manifold}});
+  report["interfaces"] = interfaces;
+  nlohmann::json inv = nlohmann::json::array();
+  for (const auto& r : result.invariants) inv.push_back(invariant_json(r));
+  report["invariants"] = inv;
+  nlohmann::json timings;
+  double total = 0;
+  for (const auto& st : result.timings) {
+    timings[st.stage] = st.seconds;
+    total += st.seconds;
+  }
+  timings["total"] = total;
+  report["timings_s"] = timings;
+  return report;
+}
+
+}  // namespace hexref
