@@ -11,6 +11,9 @@ foreach(dir ${HEXREF_TEST_DIRS})
       target_link_libraries(test_${name} PRIVATE hexref_lib GTest::gtest GTest::gtest_main)
       target_compile_definitions(test_${name} PRIVATE HEXREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                  HEXREF_BINARY="$<TARGET_FILE:hexref>")
+      if(name STREQUAL "octree")
+        target_link_libraries(test_${name} PRIVATE CGAL::CGAL)  # octree_cgal_test.cpp cross-checks against CGAL
+      endif()
       add_dependencies(test_${name} hexref)
       gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
     endif()

@@ -1,0 +1,144 @@
+#include "exact/point_triangle_distance.h"
+
+#include <gmpxx.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "exact/filtered_number.h"
+
+namespace hexref::exact {
+namespace {
+
+thread_local long long exact_evaluations = 0;
+
+template <class T>
+struct V3 {
+  T x, y, z;
+};
+template <class T>
+V3<T> lift(const Vec3& v) {
+  return {T(v.x), T(v.y), T(v.z)};
+}
+template <class T>
+V3<T> sub(const V3<T>& a, const V3<T>& b) {
+  return {T(a.x - b.x), T(a.y - b.y), T(a.z - b.z)};
+}
+template <class T>
+T dotv(const V3<T>& a, const V3<T>& b) {
+  return T(T(a.x * b.x) + T(a.y * b.y)) + T(a.z * b.z);
+}
+template <class T>
+V3<T> crossv(const V3<T>& a, const V3<T>& b) {
+  return {T(T(a.y * b.z) - T(a.z * b.y)), T(T(a.z * b.x) - T(a.x * b.z)), T(T(a.x * b.y) - T(a.y * b.x))};
+}
+
+// The quantities whose signs decide the comparison. Inputs: p, the triangle corners x, y, z (in the order
+// the quantity needs), w. Each is written once and evaluated both as FilteredNumber and as mpq_class.
+struct VertexValue {  // |p-x|^2 - w^2
+  template <class T>
+  T operator()(const V3<T>& p, const V3<T>& x, const V3<T>&, const V3<T>&, const T& w) const {
+    const V3<T> d = sub(p, x);
+    return T(dotv(d, d) - T(w * w));
+  }
+};
+struct EdgeParameter {  // (p-x).(y-x) > 0: the projection of p on line xy is beyond x towards y
+  template <class T>
+  T operator()(const V3<T>& p, const V3<T>& x, const V3<T>& y, const V3<T>&, const T&) const {
+    return dotv(sub(p, x), sub(y, x));
+  }
+};
+struct EdgeValue {  // |(p-x)x(y-x)|^2 - w^2 |y-x|^2 = |y-x|^2 (dist^2(p, line xy) - w^2)
+  template <class T>
+  T operator()(const V3<T>& p, const V3<T>& x, const V3<T>& y, const V3<T>&, const T& w) const {
+    const V3<T> e = sub(y, x);
+    const V3<T> m = crossv(sub(p, x), e);
+    return T(dotv(m, m) - T(T(w * w) * dotv(e, e)));
+  }
+};
+struct FaceSide {  // n.((y-x)x(p-x)) with n = (y-x)x(z-x): > 0 when p projects to the inner side of edge xy
+  template <class T>
+  T operator()(const V3<T>& p, const V3<T>& x, const V3<T>& y, const V3<T>& z, const T&) const {
+    const V3<T> e = sub(y, x);
+    return dotv(crossv(e, sub(z, x)), crossv(e, sub(p, x)));
+  }
+};
+struct FaceValue {  // (n.(p-x))^2 - w^2 |n|^2 = |n|^2 (dist^2(p, plane) - w^2)
+  template <class T>
+  T operator()(const V3<T>& p, const V3<T>& x, const V3<T>& y, const V3<T>& z, const T& w) const {
+    const V3<T> n = crossv(sub(y, x), sub(z, x));
+    const T h = dotv(n, sub(p, x));
+    return T(T(h * h) - T(T(w * w) * dotv(n, n)));
+  }
+};
+
+template <class Q>
+Sign decide(const Q& q, const Vec3& p, const Vec3& x, const Vec3& y, const Vec3& z, double w) {
+  using F = FilteredNumber;
+  Sign s;
+  if (certified_sign(q(lift<F>(p), lift<F>(x), lift<F>(y), lift<F>(z), F{w, 0}), s)) return s;
+  ++exact_evaluations;
+  const mpq_class r = q(lift<mpq_class>(p), lift<mpq_class>(x), lift<mpq_class>(y), lift<mpq_class>(z), mpq_class(w));
+  return sign_of_int(sgn(r));
+}
+
+Sign min_sign(Sign a, Sign b) { return static_cast<int>(a) < static_cast<int>(b) ? a : b; }
+
+}  // namespace
+
+Sign compare_squared_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, double w) {
+  const Vec3 v[3] = {a, b, c};
+  Sign best = Sign::Positive;
+  for (int i = 0; i < 3; ++i) {
+    best = min_sign(best, decide(VertexValue{}, p, v[i], v[i], v[i], w));
+    if (best == Sign::Negative) return best;
+  }
+  for (int i = 0; i < 3; ++i) {
+    const Vec3& x = v[i];
+    const Vec3& y = v[(i + 1) % 3];
+    if (decide(EdgeParameter{}, p, x, y, y, w) != Sign::Positive) continue;
+    if (decide(EdgeParameter{}, p, y, x, x, w) != Sign::Positive) continue;
+    best = min_sign(best, decide(EdgeValue{}, p, x, y, y, w));
+    if (best == Sign::Negative) return best;
+  }
+  for (int i = 0; i < 3; ++i)
+    if (decide(FaceSide{}, p, v[i], v[(i + 1) % 3], v[(i + 2) % 3], w) != Sign::Positive) return best;
+  return min_sign(best, decide(FaceValue{}, p, a, b, c, w));
+}
+
+namespace {
+Vec3 closest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  const double len2 = dot(ab, ab);
+  if (!(len2 > 0)) return a;
+  const double t = std::clamp(dot(p - a, ab) / len2, 0.0, 1.0);
+  return a + t * ab;
+}
+}  // namespace
+
+Vec3 closest_point(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  // Interior: the plane projection when it falls inside (signs of the sub-triangle normals along n);
+  // otherwise the nearest of the three edges. Each candidate is a point of the triangle, so rounding can
+  // only cost accuracy near region borders, never pick a far point; degenerate triangles fall to the edges.
+  const Vec3 n = cross(b - a, c - a);
+  const double nn = dot(n, n);
+  if (nn > 0 && std::isfinite(nn)) {
+    const Vec3 pa = a - p, pb = b - p, pc = c - p;
+    if (dot(cross(pa, pb), n) >= 0 && dot(cross(pb, pc), n) >= 0 && dot(cross(pc, pa), n) >= 0)
+      return p + (dot(pa, n) / nn) * n;
+  }
+  const Vec3 q[3] = {closest_on_segment(p, a, b), closest_on_segment(p, b, c), closest_on_segment(p, c, a)};
+  int k = 0;
+  for (int i = 1; i < 3; ++i)
+    if (dot(p - q[i], p - q[i]) < dot(p - q[k], p - q[k])) k = i;
+  return q[k];
+}
+
+double squared_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 d = p - closest_point(p, a, b, c);
+  return dot(d, d);
+}
+
+long long distance_exact_evaluations() { return exact_evaluations; }
+
+}  // namespace hexref::exact
