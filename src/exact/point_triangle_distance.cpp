@@ -134,9 +134,31 @@ Vec3 closest_point(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
   return q[k];
 }
 
+namespace {
+// Distances from the formulas |n.(p-a)|^2/|n|^2 and |(p-x)xe|^2/|e|^2 rather than from a constructed
+// closest point: their rounding error is relative to the triangle's size, not to |p|, so nearby points keep
+// full relative accuracy.
+double segment_squared_distance(const Vec3& p, const Vec3& x, const Vec3& y) {
+  const Vec3 e = y - x, px = p - x;
+  const double ee = dot(e, e), t = dot(px, e);
+  if (!(ee > 0) || t <= 0) return dot(px, px);
+  if (t >= ee) return dot(p - y, p - y);
+  const Vec3 m = cross(px, e);
+  return dot(m, m) / ee;
+}
+}  // namespace
+
 double squared_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 d = p - closest_point(p, a, b, c);
-  return dot(d, d);
+  const Vec3 n = cross(b - a, c - a);
+  const double nn = dot(n, n);
+  if (nn > 0 && std::isfinite(nn)) {
+    const Vec3 pa = a - p, pb = b - p, pc = c - p;
+    if (dot(cross(pa, pb), n) >= 0 && dot(cross(pb, pc), n) >= 0 && dot(cross(pc, pa), n) >= 0) {
+      const double h = dot(pa, n);
+      return h * h / nn;
+    }
+  }
+  return std::min({segment_squared_distance(p, a, b), segment_squared_distance(p, b, c), segment_squared_distance(p, c, a)});
 }
 
 long long distance_exact_evaluations() { return exact_evaluations; }

@@ -40,19 +40,33 @@ void cross_check(const SurfaceMesh& mesh, const Box3& domain, int depth, uint64_
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> ux(domain.lo.x, domain.hi.x), uy(domain.lo.y, domain.hi.y),
       uz(domain.lo.z, domain.hi.z);
-  int inside = 0, outside = 0;
+  int inside = 0, outside = 0, checked = 0, far = 0;
   for (int i = 0; i < 20000; ++i) {
     Vec3 p{ux(rng), uy(rng), uz(rng)};
     if (i % 4 == 0) p = mesh.vertices[i % mesh.vertices.size()] + 1e-3 * Vec3{ux(rng), uy(rng), uz(rng)};  // near Σ
     const NearestResult near = tree.nearest(p);
     const double reference = aabb.squared_distance(K::Point_3(p.x, p.y, p.z));
-    ASSERT_NEAR(near.squared_distance, reference, 1e-12 * reference) << i;
+    // Tolerance: 1e-12 relative, plus an absolute floor 1e-15 d for points near Σ, where any double evaluation
+    // has error ~ eps * (triangle size) * d in d^2 (both ours and CGAL's constructed closest point). Points
+    // farther than 1e-2 are held to the pure 1e-12 relative bound.
+    const Tri& t = mesh.triangles[near.triangle];
+    const double exact = testing::reference_squared_distance(p, mesh.vertices[t[0]], mesh.vertices[t[1]],
+                                                             mesh.vertices[t[2]]).get_d();
+    ASSERT_NEAR(near.squared_distance, exact, 1e-12 * exact + 1e-15 * std::sqrt(exact)) << i;
+    ASSERT_NEAR(near.squared_distance, reference, 1e-12 * reference + 1e-15 * std::sqrt(reference)) << i;
+    ++checked;
+    if (std::sqrt(reference) > 1e-2) {
+      ASSERT_NEAR(near.squared_distance, reference, 1e-12 * reference) << i;
+      ++far;
+    }
     const CGAL::Bounded_side s = cgal_side(K::Point_3(p.x, p.y, p.z));
     if (s == CGAL::ON_BOUNDARY) continue;
     const Sign expected = s == CGAL::ON_BOUNDED_SIDE ? Sign::Negative : Sign::Positive;
     ASSERT_EQ(tree.side(p), expected) << i;
     (expected == Sign::Negative ? inside : outside)++;
   }
+  EXPECT_EQ(checked, 20000);
+  EXPECT_GT(far, 10000);
   EXPECT_GT(inside, 1000);
   EXPECT_GT(outside, 1000);
 }

@@ -6,6 +6,8 @@
 #include <map>
 #include <vector>
 
+#include <gmpxx.h>
+
 #include "core/surface.h"
 #include "exact/point_triangle_distance.h"
 #include "exact/triangle_box.h"
@@ -93,6 +95,51 @@ inline SurfaceMesh grid_box(int n) {
           }
         }
   return mesh;
+}
+
+// Reference squared distance in rationals via the Gram system (different formulas from the library).
+inline mpq_class reference_squared_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  using Q3 = std::array<mpq_class, 3>;
+  auto q = [](const Vec3& v) { return Q3{mpq_class(v.x), mpq_class(v.y), mpq_class(v.z)}; };
+  const Q3 P = q(p), A = q(a), B = q(b), C = q(c);
+  auto d2 = [](const Q3& x, const Q3& y) {
+    mpq_class s = 0;
+    for (int k = 0; k < 3; ++k) s += (x[k] - y[k]) * (x[k] - y[k]);
+    return s;
+  };
+  auto seg = [&](const Q3& x, const Q3& y) {
+    mpq_class num = 0, den = 0;
+    for (int k = 0; k < 3; ++k) {
+      num += (P[k] - x[k]) * (y[k] - x[k]);
+      den += (y[k] - x[k]) * (y[k] - x[k]);
+    }
+    if (sgn(den) == 0) return d2(P, x);
+    mpq_class t = num / den;
+    if (t < 0) t = 0;
+    if (t > 1) t = 1;
+    Q3 z;
+    for (int k = 0; k < 3; ++k) z[k] = x[k] + t * (y[k] - x[k]);
+    return d2(P, z);
+  };
+  mpq_class best = seg(A, B);
+  for (const mpq_class& s : {seg(B, C), seg(C, A)})
+    if (s < best) best = s;
+  mpq_class g11 = 0, g12 = 0, g22 = 0, r1 = 0, r2 = 0;
+  for (int k = 0; k < 3; ++k) {
+    const mpq_class e1 = B[k] - A[k], e2 = C[k] - A[k], ep = P[k] - A[k];
+    g11 += e1 * e1; g12 += e1 * e2; g22 += e2 * e2; r1 += e1 * ep; r2 += e2 * ep;
+  }
+  const mpq_class det = g11 * g22 - g12 * g12;
+  if (sgn(det) != 0) {
+    const mpq_class s = (r1 * g22 - r2 * g12) / det, t = (g11 * r2 - g12 * r1) / det;
+    if (s >= 0 && t >= 0 && s + t <= 1) {
+      Q3 z;
+      for (int k = 0; k < 3; ++k) z[k] = A[k] + s * (B[k] - A[k]) + t * (C[k] - A[k]);
+      const mpq_class f = d2(P, z);
+      if (f < best) best = f;
+    }
+  }
+  return best;
 }
 
 inline std::vector<uint32_t> brute_meeting_box(const SurfaceMesh& m, const Box3& box) {
