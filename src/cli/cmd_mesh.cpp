@@ -100,7 +100,8 @@ int cmd_mesh(const std::vector<std::string>& argv) {
   if (msh == "4.1") write_options.msh_version = 41;
   else if (msh == "2.2") write_options.msh_version = 22;
   else throw Error(ErrorKind::BadOption, "--msh-version must be 4.1 or 2.2");
-  check_output_extension(out);
+  if (hex_mesh_format(out).empty())  // refused before any work
+    throw Error(ErrorKind::UnsupportedFormat, "cannot write '" + out + "': use .vtu .vtk .msh .inp .mesh or .hex");
   nlohmann::json parameters;
   const MeshOptions options = mesh_options(args, parameters);
   std::unique_ptr<tbb::global_control> threads;

@@ -18,7 +18,7 @@ namespace hexref {
 struct CornerData {
   int32_t region = 0;
   VertexClass vclass = VertexClass::Out;
-  double distance = 0;  // floating point |d|
+  double distance = 0;  // floating point |d|, measured at corners of boundary leaves only (else 0)
 };
 
 struct CornerField {
