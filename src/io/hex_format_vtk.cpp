@@ -1,0 +1,831 @@
+// VTK legacy ASCII (.vtk) and VTK XML UnstructuredGrid (.vtu). Node order: VTK_HEXAHEDRON (type 12), 0-based,
+// identical to hexref's; no permutation.
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <optional>
+
+#include "io/hex_io_detail.h"
+
+namespace hexref::detail {
+
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 is written as raw doubles");
+static_assert(std::endian::native == std::endian::little, "VTU binary I/O assumes a little-endian host");
+
+constexpr int kVtkHexahedron = 12;
+
+namespace {
+
+// What both VTK readers collect before the mesh is assembled and checked.
+struct VtkCells {
+  std::vector<int64_t> connectivity;
+  std::vector<int64_t> offsets;  // ncells + 1 entries, offsets[0] == 0
+  std::vector<int64_t> types;
+};
+
+// Turns VTK cells into hexes: every cell must be type 12 with 8 nodes in range (Garbage naming the cell).
+void assemble_hexes(const std::string& path, const VtkCells& c, size_t num_points, HexMesh& m) {
+  const size_t ncells = c.types.size();
+  if (c.offsets.size() != ncells + 1)
+    throw Error(ErrorKind::Garbage, path + ": " + std::to_string(ncells) + " cell types for " +
+                                        std::to_string(c.offsets.size() - 1) + " cells", path);
+  m.hexes.resize(ncells);
+  for (size_t i = 0; i < ncells; ++i) {
+    auto cell = [&](const std::string& msg) {
+      throw Error(ErrorKind::Garbage, path + ": cell " + std::to_string(i) + " " + msg, path, {int64_t(i)});
+    };
+    if (c.types[i] != kVtkHexahedron)
+      cell("has VTK type " + std::to_string(c.types[i]) + ", not a linear hexahedron (12)");
+    int64_t begin = c.offsets[i], end = c.offsets[i + 1];
+    if (begin < 0 || end > int64_t(c.connectivity.size()) || end - begin != 8) cell("does not have 8 nodes");
+    for (int k = 0; k < 8; ++k) {
+      int64_t v = c.connectivity[static_cast<size_t>(begin + k)];
+      if (v < 0 || uint64_t(v) >= num_points)
+        cell("uses point " + std::to_string(v) + ", out of range 0.." + std::to_string(int64_t(num_points) - 1));
+      m.hexes[i][k] = static_cast<uint32_t>(v);
+    }
+  }
+}
+
+// Region/level values as int32 (floating types are accepted when they hold integers).
+int32_t to_int32(Cursor& in, double v, const char* name) {
+  if (!(v >= INT32_MIN && v <= INT32_MAX) || v != std::floor(v))
+    in.fail(ErrorKind::Garbage, std::string(name) + " value is not a 32-bit integer");
+  return static_cast<int32_t>(v);
+}
+
+// ---- legacy writer ----
+
+void put_vtk_column(OutBuffer& out, const char* name, const std::vector<int32_t>& values) {
+  out.put("SCALARS ");
+  out.put(name);
+  out.put(" int 1\nLOOKUP_TABLE default\n");
+  for (int32_t v : values) {
+    out.put_int(v);
+    out.put('\n');
+  }
+}
+
+}  // namespace
+
+void write_vtk(OutBuffer& out, const HexMesh& m) {
+  out.put("# vtk DataFile Version 3.0\nhexref hexahedral mesh\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS ");
+  out.put_int(int64_t(m.vertices.size()));
+  out.put(" double\n");
+  for (const Vec3& p : m.vertices) {
+    out.put_double(p.x);
+    out.put(' ');
+    out.put_double(p.y);
+    out.put(' ');
+    out.put_double(p.z);
+    out.put('\n');
+  }
+  out.put("CELLS ");
+  out.put_int(int64_t(m.hexes.size()));
+  out.put(' ');
+  out.put_int(int64_t(m.hexes.size()) * 9);
+  out.put('\n');
+  for (const Hex& h : m.hexes) {
+    out.put('8');
+    for (uint32_t v : h) {
+      out.put(' ');
+      out.put_int(v);
+    }
+    out.put('\n');
+  }
+  out.put("CELL_TYPES ");
+  out.put_int(int64_t(m.hexes.size()));
+  out.put('\n');
+  for (size_t i = 0; i < m.hexes.size(); ++i) out.put("12\n");
+  if (m.region.empty() && m.level.empty()) return;
+  out.put("CELL_DATA ");
+  out.put_int(int64_t(m.hexes.size()));
+  out.put('\n');
+  if (!m.region.empty()) put_vtk_column(out, "region", m.region);
+  if (!m.level.empty()) put_vtk_column(out, "level", m.level);
+}
+
+// ---- legacy reader ----
+
+namespace {
+
+class VtkLegacyReader {
+ public:
+  VtkLegacyReader(const std::string& path, std::string_view data) : path_(path), in_(path, data) {}
+
+  HexMesh read() {
+    std::string_view header = in_.rest_of_line();
+    if (header.substr(0, 22) != "# vtk DataFile Version")
+      in_.fail(ErrorKind::Garbage, "not a VTK legacy file (first line " + quote_token(header) + ")");
+    if (in_.remaining() == 0) in_.fail(ErrorKind::Truncated, "missing title line");
+    in_.rest_of_line();  // title
+    std::string_view encoding = in_.token("ASCII or BINARY");
+    if (encoding == "BINARY") in_.fail(ErrorKind::UnsupportedFormat, "binary legacy VTK is not supported (use ASCII)");
+    if (encoding != "ASCII") in_.fail(ErrorKind::Garbage, "expected ASCII, got " + quote_token(encoding));
+    while (!in_.at_end()) section(in_.token("section keyword"));
+    if (!have_points_) in_.fail(ErrorKind::Truncated, "no POINTS section");
+    if (have_cells_ != have_types_) in_.fail(ErrorKind::Truncated, "CELLS and CELL_TYPES must both be present");
+    if (!have_cells_) cells_.offsets.assign(1, 0);
+    assemble_hexes(path_, cells_, mesh_.vertices.size(), mesh_);
+    if (!mesh_.region.empty() && mesh_.region.size() != mesh_.hexes.size())
+      in_.fail(ErrorKind::Garbage, "region has " + std::to_string(mesh_.region.size()) + " values for " +
+                                       std::to_string(mesh_.hexes.size()) + " cells");
+    if (!mesh_.level.empty() && mesh_.level.size() != mesh_.hexes.size())
+      in_.fail(ErrorKind::Garbage, "level has the wrong number of values");
+    return std::move(mesh_);
+  }
+
+ private:
+  void section(std::string_view key) {
+    if (key == "DATASET") {
+      std::string_view kind = in_.token("dataset type");
+      if (kind != "UNSTRUCTURED_GRID")
+        in_.fail(ErrorKind::UnsupportedFormat, "dataset " + quote_token(kind) + " is not an UNSTRUCTURED_GRID");
+    } else if (key == "POINTS") {
+      points();
+    } else if (key == "CELLS") {
+      cells();
+    } else if (key == "CELL_TYPES") {
+      int64_t n = in_.integer("cell count", 0, UINT32_MAX);
+      in_.check_count(n, 2, "cell types");
+      cells_.types.resize(static_cast<size_t>(n));
+      for (auto& t : cells_.types) t = in_.integer("cell type");
+      have_types_ = true;
+    } else if (key == "CELL_DATA" || key == "POINT_DATA") {
+      attribute_count_ = in_.integer("data count", 0, UINT32_MAX);
+      in_.check_count(attribute_count_, 2, "data values");
+      in_cell_data_ = key == "CELL_DATA";
+    } else if (key == "SCALARS") {
+      std::string name(in_.token("array name"));
+      in_.token("data type");
+      int64_t ncomp = 1;
+      int64_t parsed = 0;
+      if (parse_int(in_.peek(), parsed)) ncomp = in_.integer("component count", 1, 16);
+      if (in_.peek() == "LOOKUP_TABLE") {
+        in_.token("LOOKUP_TABLE");
+        in_.token("lookup table name");
+      }
+      values(name, ncomp);
+    } else if (key == "FIELD") {
+      in_.token("field name");
+      int64_t narrays = in_.integer("array count", 0, 1 << 20);
+      for (int64_t a = 0; a < narrays; ++a) {
+        std::string name(in_.token("array name"));
+        if (name == "METADATA") {
+          metadata();
+          --a;
+          continue;
+        }
+        int64_t ncomp = in_.integer("component count", 1, 1 << 20);
+        int64_t ntuples = in_.integer("tuple count", 0, UINT32_MAX);
+        in_.token("data type");
+        values(name, ncomp, ntuples);
+      }
+    } else if (key == "VECTORS" || key == "NORMALS" || key == "TENSORS") {
+      in_.token("array name");
+      in_.token("data type");
+      values("", key == "TENSORS" ? 9 : 3);
+    } else if (key == "TEXTURE_COORDINATES") {
+      in_.token("array name");
+      int64_t dim = in_.integer("dimension", 1, 3);
+      in_.token("data type");
+      values("", dim);
+    } else if (key == "COLOR_SCALARS") {
+      in_.token("array name");
+      values("", in_.integer("component count", 1, 16));
+    } else if (key == "LOOKUP_TABLE") {
+      in_.token("table name");
+      int64_t n = in_.integer("table size", 0, UINT32_MAX);
+      in_.check_count(n, 8, "lookup table entries");
+      for (int64_t i = 0; i < 4 * n; ++i) in_.token("table entry");
+    } else if (key == "METADATA") {
+      metadata();
+    } else {
+      in_.set_pos(in_.pos() - key.size());
+      in_.fail(ErrorKind::Garbage, "unknown section " + quote_token(key));
+    }
+  }
+
+  // VTK 9 writes METADATA blocks (information keys) ended by a blank line; they carry nothing we need.
+  void metadata() {
+    in_.rest_of_line();
+    while (in_.remaining() > 0) {
+      std::string_view line = in_.rest_of_line();
+      if (line.find_first_not_of(" \t") == std::string_view::npos) break;
+    }
+  }
+
+  void points() {
+    int64_t n = in_.integer("point count", 0, UINT32_MAX);
+    in_.token("data type");
+    in_.check_count(n, 6, "points");
+    mesh_.vertices.resize(static_cast<size_t>(n));
+    for (int64_t i = 0; i < n; ++i)
+      for (int k = 0; k < 3; ++k) mesh_.vertices[size_t(i)][k] = in_.real("coordinate of point", i);
+    have_points_ = true;
+  }
+
+  void cells() {
+    int64_t a = in_.integer("cell count", 0, UINT32_MAX);
+    int64_t b = in_.integer("cell list size", 0, INT64_MAX / 2);
+    if (in_.peek() == "OFFSETS") {  // version 5: OFFSETS (a values) then CONNECTIVITY (b values)
+      in_.token("OFFSETS");
+      in_.token("offset type");
+      in_.check_count(a + b, 2, "cell entries");
+      cells_.offsets.resize(static_cast<size_t>(a));
+      for (auto& o : cells_.offsets) o = in_.integer("offset", 0, b);
+      in_.expect("CONNECTIVITY");
+      in_.token("connectivity type");
+      cells_.connectivity.resize(static_cast<size_t>(b));
+      for (auto& v : cells_.connectivity) v = in_.integer("point index");
+      if (cells_.offsets.empty()) cells_.offsets.push_back(0);
+      if (cells_.offsets.front() != 0 || cells_.offsets.back() != b)
+        in_.fail(ErrorKind::Garbage, "cell offsets do not span the connectivity");
+    } else {  // version 3: a lines "n i1 ... in", b numbers in total
+      in_.check_count(b, 2, "cell entries");
+      cells_.offsets.assign(1, 0);
+      cells_.offsets.reserve(static_cast<size_t>(a) + 1);
+      cells_.connectivity.reserve(static_cast<size_t>(b));
+      int64_t used = 0;
+      for (int64_t i = 0; i < a; ++i) {
+        int64_t n = in_.integer("cell size", 0, b - used - 1);
+        used += n + 1;
+        for (int64_t k = 0; k < n; ++k) cells_.connectivity.push_back(in_.integer("point index"));
+        cells_.offsets.push_back(int64_t(cells_.connectivity.size()));
+      }
+      if (used != b) in_.fail(ErrorKind::Garbage, "CELLS size " + std::to_string(b) + " does not match the cells");
+    }
+    have_cells_ = true;
+  }
+
+  // Reads (or skips) ncomp*ntuples values; keeps "region"/"level" of the cell data.
+  void values(const std::string& name, int64_t ncomp, int64_t ntuples = -1) {
+    if (ntuples < 0) ntuples = attribute_count_;
+    in_.check_count(ncomp * ntuples, 2, "values");
+    std::vector<int32_t>* target = nullptr;
+    if (in_cell_data_ && ncomp == 1 && name == "region") target = &mesh_.region;
+    if (in_cell_data_ && ncomp == 1 && name == "level") target = &mesh_.level;
+    if (!target) {
+      for (int64_t i = 0; i < ncomp * ntuples; ++i) in_.token("value");
+      return;
+    }
+    target->resize(static_cast<size_t>(ntuples));
+    for (auto& v : *target) {
+      int64_t iv = 0;
+      double dv = 0;
+      std::string_view t = in_.peek();
+      if (parse_int(t, iv) && iv >= INT32_MIN && iv <= INT32_MAX) {
+        in_.token("value");
+        v = static_cast<int32_t>(iv);
+      } else {
+        dv = in_.real(name);
+        v = to_int32(in_, dv, name.c_str());
+      }
+    }
+  }
+
+  const std::string& path_;
+  Cursor in_;
+  HexMesh mesh_;
+  VtkCells cells_;
+  bool have_points_ = false, have_cells_ = false, have_types_ = false, in_cell_data_ = false;
+  int64_t attribute_count_ = 0;
+};
+
+}  // namespace
+
+HexMesh read_vtk(const std::string& path, std::string_view data) { return VtkLegacyReader(path, data).read(); }
+
+// ---- VTU writer ----
+
+namespace {
+
+// One inline binary DataArray: base64(UInt64 byte count) then base64(data), as VTK itself writes them.
+template <class Fill>
+void put_vtu_array(OutBuffer& out, const char* type, const char* name, int ncomp, uint64_t nbytes, Fill fill) {
+  out.put("<DataArray type=\"");
+  out.put(type);
+  out.put("\" Name=\"");
+  out.put(name);
+  out.put("\"");
+  if (ncomp != 1) {
+    out.put(" NumberOfComponents=\"");
+    out.put_int(ncomp);
+    out.put("\"");
+  }
+  out.put(" format=\"binary\">\n");
+  Base64Writer header(out);
+  header.write(&nbytes, sizeof nbytes);
+  header.finish();
+  Base64Writer body(out);
+  fill(body);
+  body.finish();
+  out.put("\n</DataArray>\n");
+}
+
+// Converts in chunks so that 1M hexes do not need a 64 MB Int64 copy.
+template <class T, class Get>
+void write_converted(Base64Writer& b, size_t n, Get get) {
+  T chunk[3 * 1024];  // a multiple of 3 elements keeps base64 groups aligned (not required, but cheap)
+  size_t k = 0;
+  for (size_t i = 0; i < n; ++i) {
+    chunk[k++] = get(i);
+    if (k == sizeof chunk / sizeof chunk[0]) {
+      b.write(chunk, sizeof chunk);
+      k = 0;
+    }
+  }
+  b.write(chunk, k * sizeof(T));
+}
+
+}  // namespace
+
+void write_vtu(OutBuffer& out, const HexMesh& m) {
+  const size_t nv = m.vertices.size(), nh = m.hexes.size();
+  out.put("<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+          "header_type=\"UInt64\">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\"");
+  out.put_int(int64_t(nv));
+  out.put("\" NumberOfCells=\"");
+  out.put_int(int64_t(nh));
+  out.put("\">\n<Points>\n");
+  put_vtu_array(out, "Float64", "Points", 3, nv * sizeof(Vec3),
+                [&](Base64Writer& b) { b.write(m.vertices.data(), nv * sizeof(Vec3)); });
+  out.put("</Points>\n<Cells>\n");
+  put_vtu_array(out, "Int64", "connectivity", 1, nh * 8 * sizeof(int64_t), [&](Base64Writer& b) {
+    write_converted<int64_t>(b, nh * 8, [&](size_t i) { return int64_t(m.hexes[i / 8][i % 8]); });
+  });
+  put_vtu_array(out, "Int64", "offsets", 1, nh * sizeof(int64_t), [&](Base64Writer& b) {
+    write_converted<int64_t>(b, nh, [&](size_t i) { return int64_t(8 * (i + 1)); });
+  });
+  put_vtu_array(out, "UInt8", "types", 1, nh, [&](Base64Writer& b) {
+    write_converted<uint8_t>(b, nh, [&](size_t) { return uint8_t(kVtkHexahedron); });
+  });
+  out.put("</Cells>\n");
+  if (!m.region.empty() || !m.level.empty()) {
+    out.put("<CellData>\n");
+    if (!m.region.empty())
+      put_vtu_array(out, "Int32", "region", 1, nh * 4, [&](Base64Writer& b) { b.write(m.region.data(), nh * 4); });
+    if (!m.level.empty())
+      put_vtu_array(out, "Int32", "level", 1, nh * 4, [&](Base64Writer& b) { b.write(m.level.data(), nh * 4); });
+    out.put("</CellData>\n");
+  }
+  out.put("</Piece>\n</UnstructuredGrid>\n</VTKFile>\n");
+}
+
+// ---- VTU reader ----
+
+namespace {
+
+struct XmlAttr {
+  std::string_view key, value;
+};
+
+struct XmlTag {
+  std::string_view name;
+  std::vector<XmlAttr> attrs;
+  bool closing = false, self_closing = false;
+  size_t end = 0;  // just past '>'
+  std::optional<std::string_view> attr(std::string_view key) const {
+    for (const auto& a : attrs)
+      if (a.key == key) return a.value;
+    return std::nullopt;
+  }
+};
+
+// Just enough XML for VTK files: tags with quoted attributes, comments, <?...?>, <!...>; text is skipped.
+class XmlScanner {
+ public:
+  XmlScanner(const std::string& path, std::string_view data) : path_(path), data_(data) {}
+
+  bool next(XmlTag& tag) {
+    for (;;) {
+      size_t lt = data_.find('<', pos_);
+      if (lt == std::string_view::npos) return false;
+      pos_ = lt;
+      if (starts("<!--")) {
+        skip_past("-->");
+      } else if (starts("<?")) {
+        skip_past("?>");
+      } else if (starts("<!")) {
+        skip_past(">");
+      } else {
+        parse_tag(tag);
+        return true;
+      }
+    }
+  }
+  size_t pos() const { return pos_; }
+  std::string_view data() const { return data_; }
+  [[noreturn]] void fail(ErrorKind kind, const std::string& msg) const {
+    throw Error(kind, path_ + ":" + std::to_string(line_of(data_, pos_)) + ": " + msg, path_);
+  }
+
+ private:
+  bool starts(std::string_view s) const { return data_.substr(pos_, s.size()) == s; }
+  void skip_past(std::string_view s) {
+    size_t p = data_.find(s, pos_);
+    if (p == std::string_view::npos) fail(ErrorKind::Truncated, "unterminated XML markup");
+    pos_ = p + s.size();
+  }
+  static bool is_name_char(char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == ':' ||
+           c == '-' || c == '.';
+  }
+  void skip_space() {
+    while (pos_ < data_.size() && (data_[pos_] == ' ' || data_[pos_] == '\t' || data_[pos_] == '\n' || data_[pos_] == '\r'))
+      ++pos_;
+  }
+  std::string_view name() {
+    size_t start = pos_;
+    while (pos_ < data_.size() && is_name_char(data_[pos_])) ++pos_;
+    if (pos_ == start) {
+      if (pos_ >= data_.size()) fail(ErrorKind::Truncated, "unterminated XML tag");
+      fail(ErrorKind::Garbage, "malformed XML tag");
+    }
+    return data_.substr(start, pos_ - start);
+  }
+  void parse_tag(XmlTag& tag) {
+    tag = XmlTag{};
+    ++pos_;  // '<'
+    if (pos_ < data_.size() && data_[pos_] == '/') {
+      tag.closing = true;
+      ++pos_;
+    }
+    tag.name = name();
+    for (;;) {
+      skip_space();
+      if (pos_ >= data_.size()) fail(ErrorKind::Truncated, "unterminated XML tag");
+      char c = data_[pos_];
+      if (c == '>') {
+        ++pos_;
+        break;
+      }
+      if (c == '/' && pos_ + 1 < data_.size() && data_[pos_ + 1] == '>') {
+        tag.self_closing = true;
+        pos_ += 2;
+        break;
+      }
+      if (tag.closing) fail(ErrorKind::Garbage, "malformed closing tag");
+      XmlAttr a;
+      a.key = name();
+      skip_space();
+      if (pos_ >= data_.size()) fail(ErrorKind::Truncated, "unterminated XML tag");
+      if (data_[pos_] != '=') fail(ErrorKind::Garbage, "expected '=' after attribute " + quote_token(a.key));
+      ++pos_;
+      skip_space();
+      if (pos_ >= data_.size()) fail(ErrorKind::Truncated, "unterminated XML tag");
+      char q = data_[pos_];
+      if (q != '"' && q != '\'') fail(ErrorKind::Garbage, "attribute value must be quoted");
+      size_t close = data_.find(q, pos_ + 1);
+      if (close == std::string_view::npos) fail(ErrorKind::Truncated, "unterminated attribute value");
+      a.value = data_.substr(pos_ + 1, close - pos_ - 1);
+      pos_ = close + 1;
+      if (tag.attrs.size() > 64) fail(ErrorKind::Garbage, "too many attributes");
+      tag.attrs.push_back(a);
+    }
+    tag.end = pos_;
+  }
+
+  const std::string& path_;
+  std::string_view data_;
+  size_t pos_ = 0;
+};
+
+enum class VtuType { Int8, UInt8, Int16, UInt16, Int32, UInt32, Int64, UInt64, Float32, Float64 };
+
+std::optional<VtuType> vtu_type(std::string_view s) {
+  static constexpr std::pair<const char*, VtuType> kTypes[] = {
+      {"Int8", VtuType::Int8},     {"UInt8", VtuType::UInt8},     {"Int16", VtuType::Int16},
+      {"UInt16", VtuType::UInt16}, {"Int32", VtuType::Int32},     {"UInt32", VtuType::UInt32},
+      {"Int64", VtuType::Int64},   {"UInt64", VtuType::UInt64},   {"Float32", VtuType::Float32},
+      {"Float64", VtuType::Float64}};
+  for (const auto& [name, t] : kTypes)
+    if (s == name) return t;
+  return std::nullopt;
+}
+
+size_t type_size(VtuType t) {
+  switch (t) {
+    case VtuType::Int8: case VtuType::UInt8: return 1;
+    case VtuType::Int16: case VtuType::UInt16: return 2;
+    case VtuType::Int32: case VtuType::UInt32: case VtuType::Float32: return 4;
+    default: return 8;
+  }
+}
+bool is_float(VtuType t) { return t == VtuType::Float32 || t == VtuType::Float64; }
+
+template <class T>
+T load(const char* p) {
+  T v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+// Element i of a little-endian binary array, as double (exact for every integer type up to 2^53).
+double binary_as_double(VtuType t, const char* p) {
+  switch (t) {
+    case VtuType::Int8: return load<int8_t>(p);
+    case VtuType::UInt8: return load<uint8_t>(p);
+    case VtuType::Int16: return load<int16_t>(p);
+    case VtuType::UInt16: return load<uint16_t>(p);
+    case VtuType::Int32: return load<int32_t>(p);
+    case VtuType::UInt32: return load<uint32_t>(p);
+    case VtuType::Int64: return double(load<int64_t>(p));
+    case VtuType::UInt64: return double(load<uint64_t>(p));
+    case VtuType::Float32: return load<float>(p);
+    case VtuType::Float64: return load<double>(p);
+  }
+  return 0;
+}
+
+// Integer element; false when it does not fit int64.
+bool binary_as_int(VtuType t, const char* p, int64_t& out) {
+  switch (t) {
+    case VtuType::Int64: out = load<int64_t>(p); return true;
+    case VtuType::UInt64: {
+      uint64_t u = load<uint64_t>(p);
+      out = static_cast<int64_t>(u);
+      return u <= uint64_t(INT64_MAX);
+    }
+    default: out = static_cast<int64_t>(binary_as_double(t, p)); return true;
+  }
+}
+
+// Decodes one padded or unpadded base64 stream (no whitespace), appending to `out`; false on a bad character.
+bool decode_base64(std::string_view s, std::string& out) {
+  static const auto kTable = [] {
+    std::array<int8_t, 256> t{};
+    t.fill(-1);
+    const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    for (int i = 0; i < 64; ++i) t[static_cast<unsigned char>(alphabet[i])] = int8_t(i);
+    return t;
+  }();
+  size_t n = s.find('=');
+  if (n == std::string_view::npos) n = s.size();
+  for (size_t i = n; i < s.size(); ++i)
+    if (s[i] != '=') return false;
+  const size_t start = out.size();
+  out.resize(start + n / 4 * 3 + 3);
+  char* dst = out.data() + start;
+  uint32_t acc = 0;
+  int bits = 0;
+  for (size_t i = 0; i < n; ++i) {
+    int v = kTable[static_cast<unsigned char>(s[i])];
+    if (v < 0) return false;
+    acc = (acc << 6) | uint32_t(v);
+    bits += 6;
+    if (bits >= 8) {
+      bits -= 8;
+      *dst++ = static_cast<char>((acc >> bits) & 0xff);
+    }
+  }
+  out.resize(static_cast<size_t>(dst - out.data()));
+  return true;
+}
+
+class VtuReader {
+ public:
+  VtuReader(const std::string& path, std::string_view data) : path_(path), data_(data), xml_(path, data) {}
+
+  HexMesh read() {
+    XmlTag tag;
+    std::vector<std::string_view> stack;
+    bool seen_root = false;
+    while (xml_.next(tag)) {
+      if (tag.closing) {
+        if (stack.empty() || stack.back() != tag.name)
+          xml_.fail(ErrorKind::Garbage, "unbalanced closing tag " + quote_token(tag.name));
+        stack.pop_back();
+        continue;
+      }
+      if (!seen_root) {
+        root(tag);
+        seen_root = true;
+      }
+      if (tag.name == "Piece") piece(tag);
+      if (tag.name == "AppendedData") xml_.fail(ErrorKind::UnsupportedFormat, "appended VTU data is not supported");
+      if (tag.name == "DataArray" && !tag.self_closing) {
+        data_array(tag, stack.empty() ? std::string_view() : stack.back());
+        continue;  // data_array consumed the closing tag
+      }
+      if (!tag.self_closing) {
+        if (stack.size() > 64) xml_.fail(ErrorKind::Garbage, "XML nested too deeply");
+        stack.push_back(tag.name);
+      }
+    }
+    if (!seen_root) xml_.fail(ErrorKind::Garbage, "not a VTK XML file");
+    if (!stack.empty()) xml_.fail(ErrorKind::Truncated, "unclosed XML element " + quote_token(stack.back()));
+    if (pieces_ != 1) xml_.fail(ErrorKind::Garbage, "no Piece");
+    return finish();
+  }
+
+ private:
+  void root(const XmlTag& t) {
+    if (t.name != "VTKFile") xml_.fail(ErrorKind::Garbage, "not a VTK XML file (root " + quote_token(t.name) + ")");
+    if (t.attr("type").value_or("") != "UnstructuredGrid")
+      xml_.fail(ErrorKind::UnsupportedFormat, "VTK XML file is not an UnstructuredGrid");
+    if (t.attr("compressor"))
+      xml_.fail(ErrorKind::UnsupportedFormat, "compressed VTU (" + std::string(*t.attr("compressor")) +
+                                                  ") is not supported; write it uncompressed");
+    if (t.attr("byte_order").value_or("LittleEndian") != "LittleEndian")
+      xml_.fail(ErrorKind::UnsupportedFormat, "big-endian VTU is not supported");
+    std::string_view header = t.attr("header_type").value_or("UInt32");
+    if (header == "UInt64") header_bytes_ = 8;
+    else if (header == "UInt32") header_bytes_ = 4;
+    else xml_.fail(ErrorKind::UnsupportedFormat, "header_type " + quote_token(header) + " is not supported");
+  }
+
+  int64_t count_attr(const XmlTag& t, const char* key) {
+    auto v = t.attr(key);
+    int64_t n = 0;
+    if (!v || !parse_int(*v, n) || n < 0 || n > int64_t(UINT32_MAX))
+      xml_.fail(ErrorKind::Garbage, std::string("bad or missing ") + key);
+    return n;
+  }
+
+  void piece(const XmlTag& t) {
+    if (++pieces_ > 1) xml_.fail(ErrorKind::UnsupportedFormat, "VTU files with several pieces are not supported");
+    num_points_ = count_attr(t, "NumberOfPoints");
+    num_cells_ = count_attr(t, "NumberOfCells");
+  }
+
+  struct Array {
+    VtuType type;
+    bool ascii;
+    size_t begin, end;  // the text between the tags
+    std::string bytes;  // binary: the decoded data
+    size_t count;       // number of values
+  };
+
+  void data_array(const XmlTag& t, std::string_view parent) {
+    size_t begin = t.end;
+    size_t close = data_.find('<', begin);
+    XmlTag end_tag;
+    if (close == std::string_view::npos || !xml_.next(end_tag)) xml_.fail(ErrorKind::Truncated, "unterminated DataArray");
+    if (!end_tag.closing || end_tag.name != "DataArray") xml_.fail(ErrorKind::Garbage, "DataArray must contain only data");
+    std::string_view name = t.attr("Name").value_or("");
+    const bool wanted = (parent == "Points" && !points_) || (parent == "Cells" && (name == "connectivity" ||
+                        name == "offsets" || name == "types")) || (parent == "CellData" && (name == "region" || name == "level"));
+    if (!wanted) return;
+    auto type = vtu_type(t.attr("type").value_or(""));
+    if (!type) xml_.fail(ErrorKind::UnsupportedFormat, "DataArray type " + quote_token(t.attr("type").value_or("")) + " is not supported");
+    int64_t ncomp = 1;
+    if (auto c = t.attr("NumberOfComponents"); c && (!parse_int(*c, ncomp) || ncomp < 1 || ncomp > 64))
+      xml_.fail(ErrorKind::Garbage, "bad NumberOfComponents");
+    std::string_view format = t.attr("format").value_or("");
+    Array a{*type, format == "ascii", begin, close, {}, 0};
+    if (format == "appended") xml_.fail(ErrorKind::UnsupportedFormat, "appended VTU data is not supported");
+    if (format != "ascii" && format != "binary") xml_.fail(ErrorKind::Garbage, "DataArray format " + quote_token(format));
+    if (!a.ascii) decode_binary(a);
+    if (parent == "Points") {
+      if (ncomp != 3) xml_.fail(ErrorKind::Garbage, "Points must have 3 components");
+      points_ = true;
+      read_points(a);
+    } else if (name == "connectivity") {
+      cells_.connectivity = read_ints(a, -1, "connectivity");
+    } else if (name == "offsets") {
+      cells_.offsets = read_ints(a, num_cells_, "offsets");
+    } else if (name == "types") {
+      cells_.types = read_ints(a, num_cells_, "types");
+    } else {
+      if (ncomp != 1) xml_.fail(ErrorKind::Garbage, std::string(name) + " must have 1 component");
+      std::vector<int64_t> v = read_ints(a, num_cells_, std::string(name).c_str(), true);
+      auto& target = name == "region" ? mesh_.region : mesh_.level;
+      target.resize(v.size());
+      for (size_t i = 0; i < v.size(); ++i) {
+        if (v[i] < INT32_MIN || v[i] > INT32_MAX) xml_.fail(ErrorKind::Garbage, std::string(name) + " value out of range");
+        target[i] = static_cast<int32_t>(v[i]);
+      }
+    }
+  }
+
+  // Binary inline data: base64 of [header: byte count][data]; VTK encodes header and data as two padded
+  // streams, meshio as one. A '=' at the end of the header's own base64 group tells them apart.
+  void decode_binary(Array& a) {
+    std::string text;
+    text.reserve(a.end - a.begin);
+    for (size_t i = a.begin; i < a.end; ++i)
+      if (!(data_[i] == ' ' || data_[i] == '\n' || data_[i] == '\r' || data_[i] == '\t')) text.push_back(data_[i]);
+    const size_t header_chars = 4 * ((header_bytes_ + 2) / 3);
+    std::string header, body;
+    bool ok;
+    if (text.size() >= header_chars && text[header_chars - 1] == '=') {
+      ok = decode_base64(std::string_view(text).substr(0, header_chars), header) &&
+           decode_base64(std::string_view(text).substr(header_chars), body);
+    } else {
+      ok = decode_base64(text, body);
+      header = body.substr(0, std::min(body.size(), header_bytes_));
+      body.erase(0, header.size());
+    }
+    if (!ok) xml_.fail(ErrorKind::Garbage, "bad base64 in DataArray");
+    if (header.size() < header_bytes_) xml_.fail(ErrorKind::Truncated, "DataArray shorter than its header");
+    uint64_t nbytes = header_bytes_ == 8 ? load<uint64_t>(header.data()) : load<uint32_t>(header.data());
+    if (nbytes > body.size()) xml_.fail(ErrorKind::Truncated, "DataArray holds fewer bytes than its header says");
+    body.resize(nbytes);  // base64 padding may leave up to 2 extra bytes
+    const size_t size = type_size(a.type);
+    if (nbytes % size != 0) xml_.fail(ErrorKind::Garbage, "DataArray byte count is not a multiple of its type size");
+    a.count = nbytes / size;
+    a.bytes = std::move(body);
+  }
+
+  void expect_count(const Array& a, size_t count, const char* what) {
+    if (a.count != count)
+      xml_.fail(ErrorKind::Garbage, std::string(what) + " has " + std::to_string(a.count) + " values, expected " +
+                                        std::to_string(count));
+  }
+
+  void read_points(Array& a) {
+    const size_t n = static_cast<size_t>(num_points_);
+    if (a.ascii) {
+      Cursor in(path_, data_, a.begin, a.end);
+      in.check_count(int64_t(3 * n), 2, "coordinates");
+      mesh_.vertices.resize(n);
+      for (size_t i = 0; i < n; ++i)
+        for (int k = 0; k < 3; ++k) mesh_.vertices[i][k] = in.real("coordinate of point", int64_t(i));
+      if (!in.at_end()) in.fail(ErrorKind::Garbage, "Points has more than " + std::to_string(3 * n) + " values");
+      return;
+    }
+    expect_count(a, 3 * n, "Points");
+    mesh_.vertices.resize(n);
+    const size_t size = type_size(a.type);
+    for (size_t i = 0; i < n; ++i)
+      for (int k = 0; k < 3; ++k) {
+        double v = binary_as_double(a.type, a.bytes.data() + (3 * i + size_t(k)) * size);
+        if (!std::isfinite(v))
+          throw Error(ErrorKind::NonFinite, path_ + ": point " + std::to_string(i) + " is not finite", path_, {int64_t(i)});
+        mesh_.vertices[i][k] = v;
+      }
+  }
+
+  // Integer arrays; `expected` < 0: any length. Floating types only where `allow_float` (and integral).
+  std::vector<int64_t> read_ints(Array& a, int64_t expected, const char* what, bool allow_float = false) {
+    if (is_float(a.type) && !allow_float) xml_.fail(ErrorKind::Garbage, std::string(what) + " must have an integer type");
+    std::vector<int64_t> out;
+    if (a.ascii) {
+      Cursor in(path_, data_, a.begin, a.end);
+      if (expected >= 0) in.check_count(expected, 2, what);
+      out.reserve(expected >= 0 ? size_t(expected) : in.remaining() / 2);
+      while (!in.at_end() && (expected < 0 || int64_t(out.size()) < expected)) {
+        if (is_float(a.type)) {
+          double v = in.real(what);
+          if (v != std::floor(v) || std::fabs(v) > 9e15) in.fail(ErrorKind::Garbage, std::string(what) + " is not an integer");
+          out.push_back(int64_t(v));
+        } else {
+          out.push_back(in.integer(what));
+        }
+      }
+      if (expected >= 0 && (int64_t(out.size()) != expected || !in.at_end()))
+        in.fail(ErrorKind::Garbage, std::string(what) + " does not have " + std::to_string(expected) + " values");
+      return out;
+    }
+    if (expected >= 0) expect_count(a, size_t(expected), what);
+    out.resize(a.count);
+    const size_t size = type_size(a.type);
+    for (size_t i = 0; i < a.count; ++i) {
+      const char* p = a.bytes.data() + i * size;
+      if (is_float(a.type)) {
+        double v = binary_as_double(a.type, p);
+        if (v != std::floor(v) || std::fabs(v) > 9e15) xml_.fail(ErrorKind::Garbage, std::string(what) + " is not an integer");
+        out[i] = int64_t(v);
+      } else if (!binary_as_int(a.type, p, out[i])) {
+        xml_.fail(ErrorKind::Garbage, std::string(what) + " value out of range");
+      }
+    }
+    return out;
+  }
+
+  HexMesh finish() {
+    if (!points_) {
+      if (num_points_ != 0) xml_.fail(ErrorKind::Garbage, "no Points array");
+    }
+    const bool any = !cells_.connectivity.empty() || !cells_.offsets.empty() || !cells_.types.empty();
+    if (num_cells_ > 0 || any) {
+      if (cells_.offsets.size() != size_t(num_cells_) || cells_.types.size() != size_t(num_cells_))
+        xml_.fail(ErrorKind::Garbage, "Cells needs connectivity, offsets and types for " + std::to_string(num_cells_) + " cells");
+    }
+    cells_.offsets.insert(cells_.offsets.begin(), 0);  // VTU stores end offsets only
+    for (size_t i = 1; i < cells_.offsets.size(); ++i)
+      if (cells_.offsets[i] < cells_.offsets[i - 1])
+        throw Error(ErrorKind::Garbage, path_ + ": cell " + std::to_string(i - 1) + " has a decreasing offset", path_,
+                    {int64_t(i - 1)});
+    assemble_hexes(path_, cells_, mesh_.vertices.size(), mesh_);
+    return std::move(mesh_);
+  }
+
+  const std::string& path_;
+  std::string_view data_;
+  XmlScanner xml_;
+  size_t header_bytes_ = 4;
+  int pieces_ = 0;
+  int64_t num_points_ = 0, num_cells_ = 0;
+  bool points_ = false;
+  VtkCells cells_;
+  HexMesh mesh_;
+};
+
+}  // namespace
+
+HexMesh read_vtu(const std::string& path, std::string_view data) { return VtuReader(path, data).read(); }
+
+}  // namespace hexref::detail

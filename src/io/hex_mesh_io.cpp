@@ -1,0 +1,105 @@
+// Format dispatch, atomic writing of the mesh and its hanging-node sidecar.
+#include "io/hex_mesh_io.h"
+
+#include <memory>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "io/atomic_file.h"
+#include "io/hex_io_detail.h"
+
+namespace hexref {
+
+namespace {
+
+std::string lower(std::string s) {
+  for (char& c : s) c = (c >= 'A' && c <= 'Z') ? char(c - 'A' + 'a') : c;
+  return s;
+}
+
+std::string sidecar_path(const std::string& path) { return path + ".hanging.txt"; }
+
+bool exists(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0;
+}
+
+void write_body(detail::OutBuffer& out, const std::string& format, const HexMesh& mesh, const HexWriteOptions& o) {
+  if (format == "hex") detail::write_native(out, mesh);
+  else if (format == "vtk") detail::write_vtk(out, mesh);
+  else if (format == "vtu") detail::write_vtu(out, mesh);
+  else if (format == "msh") detail::write_msh(out, mesh, o.msh_version);
+  else if (format == "inp") detail::write_inp(out, mesh);
+  else detail::write_medit(out, mesh);
+  out.finish();
+}
+
+void read_sidecar(const std::string& path, HexMesh& mesh) {
+  std::string data = detail::read_whole_file(path);
+  detail::Cursor in(path, data);
+  in.expect("hanging");
+  detail::read_hanging(in, mesh);
+  if (!in.at_end()) in.fail(ErrorKind::Garbage, "unexpected text after the hanging-node list");
+}
+
+}  // namespace
+
+std::string hex_mesh_format(const std::string& path) {
+  size_t slash = path.find_last_of('/');
+  size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string ext = lower(path.substr(dot + 1));
+  for (const char* f : {"vtu", "vtk", "msh", "inp", "mesh", "hex"})
+    if (ext == f) return ext;
+  return "";
+}
+
+void write_hex_mesh(const std::string& path, const HexMesh& mesh, const HexWriteOptions& options) {
+  const std::string format = hex_mesh_format(path);
+  if (format.empty())
+    throw Error(ErrorKind::UnsupportedFormat,
+                "cannot write " + path + ": unknown extension (use .vtu .vtk .msh .inp .mesh .hex)", path);
+  if (format == "msh" && options.msh_version != 41 && options.msh_version != 22)
+    throw Error(ErrorKind::BadOption, "msh version must be 41 or 22, not " + std::to_string(options.msh_version), path);
+  detail::check_writable(mesh, path);
+
+  // Both files are completed as temporaries before either is renamed, so a failure leaves both untouched.
+  const bool sidecar = format != "hex" && !mesh.hanging.empty();
+  AtomicFile main(path);
+  std::unique_ptr<AtomicFile> side;
+  if (sidecar) side = std::make_unique<AtomicFile>(sidecar_path(path));
+  {
+    detail::OutBuffer out(main.file(), path);
+    write_body(out, format, mesh, options);
+  }
+  if (side) {
+    detail::OutBuffer out(side->file(), side->path());
+    detail::put_hanging(out, mesh);
+    out.finish();
+    side->commit();
+  }
+  main.commit();
+  // A sidecar left from an earlier write would otherwise attach stale hanging nodes to this mesh.
+  if (format != "hex" && !sidecar && exists(sidecar_path(path))) ::unlink(sidecar_path(path).c_str());
+}
+
+HexMesh read_hex_mesh(const std::string& path) {
+  const std::string format = hex_mesh_format(path);
+  if (format.empty())
+    throw Error(ErrorKind::UnsupportedFormat,
+                "cannot read " + path + ": unknown extension (use .vtu .vtk .msh .inp .mesh .hex)", path);
+  const std::string data = detail::read_whole_file(path);
+  if (data.empty()) throw Error(ErrorKind::Truncated, path + ": the file is empty", path);
+  HexMesh mesh;
+  if (format == "hex") mesh = detail::read_native(path, data);
+  else if (format == "vtk") mesh = detail::read_vtk(path, data);
+  else if (format == "vtu") mesh = detail::read_vtu(path, data);
+  else if (format == "msh") mesh = detail::read_msh(path, data);
+  else if (format == "inp") mesh = detail::read_inp(path, data);
+  else mesh = detail::read_medit(path, data);
+  if (format != "hex" && exists(sidecar_path(path))) read_sidecar(sidecar_path(path), mesh);
+  detail::check_read(mesh, path);
+  return mesh;
+}
+
+}  // namespace hexref
