@@ -35,6 +35,7 @@ const std::vector<OptionSpec> kMeshOptions = {
     {"--threads", true, "worker threads (default: all cores); output is identical for every count"},
     {"--msh-version", true, "4.1 (default) | 2.2 for .msh output"},
     {"--cut-clamp", true, "cut points stay in [c, 1-c] of their cell edge (default 0.1)"},
+    {"--snap-factor", true, "BOUNDARY corners within this many tolerances may be snapped across the surface to avoid a bridge piece (default 1)"},
     {"--keep-invalid", false, "write the mesh even when an invariant fails (exit code stays 1)"},
     {"--quiet", false, "no progress on the terminal"},
     {"--help", false, "this help"},
@@ -75,12 +76,14 @@ MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
   o.final_split.cut_clamp = args.number("--cut-clamp", 0.1);
   if (!(o.final_split.cut_clamp >= 0.01 && o.final_split.cut_clamp <= 0.45))
     throw Error(ErrorKind::BadOption, "--cut-clamp must be in [0.01, 0.45]");
+  o.snap_factor = args.number("--snap-factor", 1.0);
+  if (!(o.snap_factor >= 0 && o.snap_factor <= 2)) throw Error(ErrorKind::BadOption, "--snap-factor must be in [0, 2]");
   if (args.integer("--smooth", 0) != 0)
     throw Error(ErrorKind::BadOption, "--smooth: centroid smoothing is not built yet (issue 4); use --smooth 0");
   if (args.has("--features")) throw Error(ErrorKind::BadOption, "--features: feature detection is not built yet (issue 4)");
   if (args.has("--merge-angle")) throw Error(ErrorKind::BadOption, "--merge-angle: cell merging is not built yet (issue 4)");
   parameters = {{"split", split}, {"check", check}, {"scaffold", "cuboid"}, {"smooth", 0}, {"features", false},
-                {"cut_clamp", o.final_split.cut_clamp},
+                {"cut_clamp", o.final_split.cut_clamp}, {"snap_factor", o.snap_factor},
                 {"tolerance_rounding", args.value("--tolerance-rounding").value_or("linear")}};
   return o;
 }

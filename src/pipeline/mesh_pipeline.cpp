@@ -109,7 +109,9 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
   clock.lap("classification");
 
   say("final split");
-  result.mesh = build_final_mesh(tree, surfaces, corners, options.final_split, result.final_split);
+  FinalSplitOptions split_options = options.final_split;
+  split_options.snap_band = options.snap_factor * result.tolerance.rounded;
+  result.mesh = build_final_mesh(tree, surfaces, corners, split_options, result.final_split);
   clock.lap("final_split");
 
   say("invariants");

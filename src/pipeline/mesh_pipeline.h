@@ -26,6 +26,7 @@ struct MeshOptions {
   ToleranceRounding rounding = ToleranceRounding::Linear;
   SplitMode split = SplitMode::Adaptive;
   FinalSplitOptions final_split;
+  double snap_factor = 1.0;  // corners within snap_factor * tolerance_rounded may be snapped (1: the BOUNDARY band)
   CheckLevel check = CheckLevel::Cheap;
 };
 

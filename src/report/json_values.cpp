@@ -74,8 +74,12 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
                            {"pieces", s.pieces},
                            {"hidden_boundary_cells", s.hidden_boundary_cells},
                            {"tunnel_suspects", s.tunnel_suspects},
+                           {"bridge_flips", s.bridge_flips},
+                           {"bridges_kept", s.bridges_kept},
+                           {"snapped_corners", s.snapped_corners},
                            {"centre_retries", s.centre_retries},
                            {"inverted_pieces", s.inverted_pieces},
+                           {"inverted_piece_cases", s.inverted_piece_cases},
                            {"mc33_cases", s.cases}};
   report["quality"] = {{"inverted", result.inverted}, {"min_scaled_jacobian", result.min_scaled_jacobian}};
   nlohmann::json volumes = nlohmann::json::array();

@@ -31,8 +31,18 @@ struct FaceContour {
   std::map<int, int> partner;  // cut point -> the cut point its segment on this face joins
 };
 
-FaceContour face_contour(int f, const std::array<bool, 8>& inside, const std::array<double, 8>& value,
-                         int8_t& joined) {
+int8_t decide_face(int f, const std::array<bool, 8>& inside, const std::array<double, 8>& value) {
+  const auto& q = kHexFaces[f];
+  for (int i = 0; i < 4; ++i)
+    if (inside[q[i]] == inside[q[(i + 1) % 4]]) return -1;
+  // Alternating corners: the inside pair is (q0,q2) or (q1,q3).
+  const int i0 = inside[q[0]] ? 0 : 1;
+  // Inside corners joined iff the saddle of the bilinear interpolant is inside: |va vc| > |vb vd|.
+  // A tie puts the saddle value at 0, which counts as outside (the tie rule of S38).
+  return compare_products(value[q[i0]], value[q[i0 + 2]], value[q[i0 + 1]], value[q[(i0 + 3) % 4]]) > 0 ? 1 : 0;
+}
+
+FaceContour face_contour(int f, const std::array<bool, 8>& inside, int8_t joined) {
   FaceContour fc;
   const auto& q = kHexFaces[f];
   std::vector<int> cuts;  // cut points in sequence order, cuts[i] after corner q[i] when present
@@ -47,19 +57,13 @@ FaceContour face_contour(int f, const std::array<bool, 8>& inside, const std::ar
       cut_after[i] = p;
     }
   }
-  joined = -1;
   if (cuts.size() == 2) {
     fc.partner[cuts[0]] = cuts[1];
     fc.partner[cuts[1]] = cuts[0];
   } else if (cuts.size() == 4) {
-    // Alternating corners: the inside pair is (q0,q2) or (q1,q3).
     const int i0 = inside[q[0]] ? 0 : 1;
-    const double va = value[q[i0]], vc = value[q[i0 + 2]], vb = value[q[i0 + 1]], vd = value[q[(i0 + 3) % 4]];
-    // Inside corners joined iff the saddle of the bilinear interpolant is inside: |va vc| > |vb vd|.
-    // A tie puts the saddle value at 0, which counts as outside (the tie rule of S38).
-    joined = compare_products(va, vc, vb, vd) > 0 ? 1 : 0;
     // The corners that are cut off alone: the outside pair when the inside pair is joined.
-    const int lone = joined ? (i0 + 1) % 2 : i0;
+    const int lone = joined == 1 ? (i0 + 1) % 2 : i0;
     for (int i = lone; i < 4; i += 2) {
       const int before = cut_after[(i + 3) % 4], after = cut_after[i];
       fc.partner[before] = after;
@@ -80,7 +84,51 @@ int compare_products(double a, double b, double c, double d) {
   return cmp(ep, eq) > 0 ? 1 : (cmp(ep, eq) < 0 ? -1 : 0);
 }
 
+std::array<int8_t, 6> decide_faces(const std::array<bool, 8>& inside, const std::array<double, 8>& value) {
+  std::array<int8_t, 6> joined;
+  for (int f = 0; f < 6; ++f) joined[f] = decide_face(f, inside, value);
+  return joined;
+}
+
 CellCut cut_boundary_cell(const std::array<bool, 8>& inside, const std::array<double, 8>& value) {
+  return cut_boundary_cell(inside, value, decide_faces(inside, value));
+}
+
+namespace {
+// Corner classes (pieces) for given face decisions: corners joined by uncut edges or across joined faces.
+std::array<int, 8> corner_pieces(const std::array<bool, 8>& inside, const std::array<int8_t, 6>& joined) {
+  UnionFind uf;
+  for (const auto& e : kHexEdges)
+    if (inside[e[0]] == inside[e[1]]) uf.unite(e[0], e[1]);
+  for (int f = 0; f < 6; ++f) {
+    const auto& q = kHexFaces[f];
+    bool ambiguous = true;
+    for (int i = 0; i < 4; ++i) ambiguous &= inside[q[i]] != inside[q[(i + 1) % 4]];
+    if (!ambiguous) continue;
+    const int i0 = inside[q[0]] ? 0 : 1;
+    const int pair = joined[f] == 1 ? i0 : (i0 + 1) % 2;  // the diagonal pair joined across the face
+    uf.unite(q[pair], q[pair + 2]);
+  }
+  std::array<int, 8> piece;
+  for (int c = 0; c < 8; ++c) piece[c] = uf.find(c);
+  return piece;
+}
+}  // namespace
+
+bool face_makes_bridge(const std::array<bool, 8>& inside, const std::array<int8_t, 6>& joined, int f) {
+  if (joined[f] < 0) return false;
+  std::array<int8_t, 6> flipped = joined;
+  flipped[f] = joined[f] == 1 ? 0 : 1;
+  const std::array<int, 8> after = corner_pieces(inside, flipped);
+  // The pair joined across f before: does it fall apart when f is flipped?
+  const auto& q = kHexFaces[f];
+  const int i0 = inside[q[0]] ? 0 : 1;
+  const int pair = joined[f] == 1 ? i0 : (i0 + 1) % 2;
+  return after[q[pair]] != after[q[pair + 2]];
+}
+
+CellCut cut_boundary_cell(const std::array<bool, 8>& inside, const std::array<double, 8>&,
+                          const std::array<int8_t, 6>& decided) {
   CellCut cut;
   for (int e = 0; e < 12; ++e) cut.edge_cut[e] = inside[kHexEdges[e][0]] != inside[kHexEdges[e][1]];
 
@@ -89,7 +137,8 @@ CellCut cut_boundary_cell(const std::array<bool, 8>& inside, const std::array<do
   std::vector<Region> regions;
   UnionFind pieces_of;
   for (int f = 0; f < 6; ++f) {
-    const FaceContour fc = face_contour(f, inside, value, cut.face_joined[f]);
+    cut.face_joined[f] = decided[f];
+    const FaceContour fc = face_contour(f, inside, decided[f]);
     const int n = static_cast<int>(fc.sequence.size());
     auto position = [&](int v) { for (int i = 0; i < n; ++i) if (fc.sequence[i] == v) return i; return -1; };
     std::array<bool, 8> done{};

@@ -29,6 +29,19 @@ struct CellCut {
 // inside[c]: corner c on the inner side; value[c]: a signed distance-like value whose magnitude feeds the
 // face decider (only |value| is used).
 CellCut cut_boundary_cell(const std::array<bool, 8>& inside, const std::array<double, 8>& value);
+// The same with the ambiguous faces decided by the caller: joined[f] = 1 joins the inside corners of face f,
+// 0 separates them (ignored on faces that are not ambiguous). Neighbouring cells must pass the same value for
+// a shared face.
+CellCut cut_boundary_cell(const std::array<bool, 8>& inside, const std::array<double, 8>& value,
+                          const std::array<int8_t, 6>& joined);
+
+// The asymptotic decider's choice per face (-1 where the face is not ambiguous).
+std::array<int8_t, 6> decide_faces(const std::array<bool, 8>& inside, const std::array<double, 8>& value);
+
+// A "bridge": a piece whose corners are connected only through the joined region of ambiguous face f, so that
+// separating f would split the piece. One centre cannot see along a bridge (its midpoint subdivision can be
+// inverted), so the final split separates such faces where the neighbour allows it (spec/subdivision.md).
+bool face_makes_bridge(const std::array<bool, 8>& inside, const std::array<int8_t, 6>& joined, int f);
 
 // Exact sign of |a*b| - |c*d| for doubles.
 int compare_products(double a, double b, double c, double d);

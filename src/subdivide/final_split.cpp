@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "exact/predicates.h"
 #include "subdivide/boundary_cell.h"
+#include "subdivide/centre_search.h"
 #include "subdivide/mc33_cases.h"
 #include "subdivide/midpoint_subdivision.h"
 
@@ -40,6 +41,7 @@ class MeshAssembler {
       : tree_(tree), lattice_(tree.lattice()), surfaces_(surfaces), corners_(corners), options_(options), stats_(stats) {}
 
   HexMesh run() {
+    decide_ambiguous_faces();
     for (int32_t leaf : tree_.leaves()) split_leaf(tree_.cells()[leaf]);
     find_hanging_nodes();
     return std::move(mesh_);
@@ -72,7 +74,7 @@ class MeshAssembler {
     std::array<int, 8> region;
     for (int c = 0; c < 8; ++c) {
       corner[c] = tree_.corner(cell, c);
-      region[c] = corners_.at(corner[c]).region;
+      region[c] = region_at(corner[c]);
     }
     const bool one_region = std::all_of(region.begin(), region.end(), [&](int r) { return r == region[0]; });
     if (one_region) {
@@ -82,6 +84,151 @@ class MeshAssembler {
       return;
     }
     cut_split(cell, corner, region);
+  }
+
+  // The region of a leaf corner: its exact region, unless snapped across the surface (see snap_corner).
+  int region_at(LatticeIndex p) const {
+    auto it = snapped_.find(Lattice::key(p));
+    return it == snapped_.end() ? corners_.at(p).region : it->second;
+  }
+
+  // A BOUNDARY corner (within the band of the surface) may lie on either side (S38: B vertices can carry either
+  // sign). Snapping one corner of a face that would make a bridge in both its cells removes the ambiguity.
+  // Only corners whose every cell is a leaf at the leaf level are snapped, so that no coarse cell ever
+  // becomes a cut cell and every new cut face has a neighbour of the same level.
+  bool snap_corner(LatticeIndex p, int inner, int outer) {
+    const CornerData& d = corners_.at(p);
+    if (!(d.distance <= options_.snap_band)) return false;
+    const uint32_t n = lattice_.n();
+    for (int o = 0; o < 8; ++o) {
+      const int64_t qi = int64_t(p.i) - ((o & 1) ? 0 : 1), qj = int64_t(p.j) - ((o & 2) ? 0 : 1),
+                    qk = int64_t(p.k) - ((o & 4) ? 0 : 1);
+      if (qi < 0 || qj < 0 || qk < 0 || qi >= n || qj >= n || qk >= n) continue;
+      const Cell& c = tree_.cells()[tree_.locate({uint32_t(qi), uint32_t(qj), uint32_t(qk)})];
+      if (c.level != tree_.leaf_level()) return false;
+      // Every cell around must stay a two-region cell of the same surface.
+      for (int k = 0; k < 8; ++k) {
+        const int r = region_at(tree_.corner(c, k));
+        if (r != inner && r != outer) return false;
+      }
+    }
+    const int now = region_at(p);
+    if (now != inner && now != outer) return false;
+    snapped_[Lattice::key(p)] = now == inner ? outer : inner;
+    ++stats_.snapped_corners;
+    return true;
+  }
+
+  // A cube face of a leaf, keyed by its smallest lattice corner and its normal axis (shared by both cells).
+  static std::pair<uint64_t, uint64_t> face_key(const std::array<LatticeIndex, 8>& corner, int f) {
+    uint64_t lo = ~uint64_t(0);
+    for (int i = 0; i < 4; ++i) lo = std::min(lo, Lattice::key(corner[kHexFaces[f][i]]));
+    return {lo, uint64_t(f / 2 == 0 ? 2 : (f == 3 || f == 5 ? 0 : 1))};
+  }
+
+  struct CutCellInfo {
+    int inner = 0, outer = 0;
+    std::array<LatticeIndex, 8> corner;
+    std::array<bool, 8> inside;
+    std::array<double, 8> value;
+  };
+
+  bool cut_cell_info(const Cell& cell, CutCellInfo& info) {
+    std::array<int, 8> region;
+    for (int c = 0; c < 8; ++c) {
+      info.corner[c] = tree_.corner(cell, c);
+      region[c] = region_at(info.corner[c]);
+    }
+    if (std::all_of(region.begin(), region.end(), [&](int r) { return r == region[0]; })) return false;
+    separating_object(cell, region, info.inner, info.outer);
+    for (int c = 0; c < 8; ++c) {
+      info.inside[c] = region[c] == info.inner;
+      info.value[c] = corners_.at(info.corner[c]).distance;
+    }
+    return true;
+  }
+
+  // Face decisions are global: the asymptotic decider's choice, flipped on a face whose joined region makes a
+  // bridge piece in one of its cells unless the flip makes a bridge in the other (boundary_cell.h).
+  void decide_ambiguous_faces() {
+    for (int round = 0; round < 8; ++round)
+      if (!decide_faces_once(round + 1 < 8)) break;
+  }
+
+  // One round: decider, bridge flips; with `snap`, snap a corner of each face whose bridge no flip avoids and
+  // return true to ask for another round.
+  bool decide_faces_once(bool snap) {
+    face_decision_.clear();
+    stats_.bridge_flips = 0;
+    stats_.bridges_kept = 0;
+    std::vector<CutCellInfo> cells;
+    std::unordered_map<std::pair<uint64_t, uint64_t>, std::vector<std::pair<int, int>>, PairHash> users;
+    for (int32_t leaf : tree_.leaves()) {
+      CutCellInfo info;
+      if (!cut_cell_info(tree_.cells()[leaf], info)) continue;
+      const std::array<int8_t, 6> d = decide_faces(info.inside, info.value);
+      for (int f = 0; f < 6; ++f) {
+        if (d[f] < 0) continue;
+        const auto key = face_key(info.corner, f);
+        face_decision_.emplace(key, d[f]);
+        users[key].push_back({static_cast<int>(cells.size()), f});
+      }
+      cells.push_back(info);
+    }
+    auto decisions_of = [&](const CutCellInfo& c) {
+      std::array<int8_t, 6> d;
+      for (int f = 0; f < 6; ++f) {
+        auto it = face_decision_.find(face_key(c.corner, f));
+        d[f] = it == face_decision_.end() ? int8_t(-1) : it->second;
+      }
+      return d;
+    };
+    for (int pass = 0; pass < 8; ++pass) {
+      bool changed = false;
+      for (size_t i = 0; i < cells.size(); ++i) {
+        const std::array<int8_t, 6> d = decisions_of(cells[i]);
+        for (int f = 0; f < 6; ++f) {
+          if (!face_makes_bridge(cells[i].inside, d, f)) continue;
+          const auto key = face_key(cells[i].corner, f);
+          const int8_t flipped = d[f] == 1 ? 0 : 1;
+          bool allowed = true;
+          for (const auto& [j, g] : users[key]) {
+            if (j == static_cast<int>(i)) continue;
+            std::array<int8_t, 6> e = decisions_of(cells[j]);
+            e[g] = flipped;
+            allowed &= !face_makes_bridge(cells[j].inside, e, g);
+          }
+          if (!allowed) continue;
+          face_decision_[key] = flipped;
+          ++stats_.bridge_flips;
+          changed = true;
+          break;  // this cell's decisions changed: re-read them on the next pass
+        }
+      }
+      if (!changed) break;
+    }
+    bool snapped = false;
+    for (const CutCellInfo& c : cells) {
+      const std::array<int8_t, 6> d = decisions_of(c);
+      for (int f = 0; f < 6; ++f) {
+        if (!face_makes_bridge(c.inside, d, f)) continue;
+        ++stats_.bridges_kept;
+        if (!snap) continue;
+        // Snap the face corner nearest to the surface that may be snapped.
+        std::array<int, 4> order;
+        for (int i = 0; i < 4; ++i) order[i] = kHexFaces[f][i];
+        std::sort(order.begin(), order.end(), [&](int a, int b) {
+          const double da = corners_.at(c.corner[a]).distance, db = corners_.at(c.corner[b]).distance;
+          return da != db ? da < db : a < b;
+        });
+        for (int k : order)
+          if (snap_corner(c.corner[k], c.inner, c.outer)) {
+            snapped = true;
+            break;
+          }
+      }
+    }
+    return snapped;
   }
 
   void plain_split(const Cell& cell, int region) {
@@ -165,7 +312,12 @@ class MeshAssembler {
       inside[c] = region[c] == inner;
       value[c] = corners_.at(corner[c]).distance;
     }
-    const CellCut cut = cut_boundary_cell(inside, value);
+    std::array<int8_t, 6> joined;
+    for (int f = 0; f < 6; ++f) {
+      auto it = face_decision_.find(face_key(corner, f));
+      joined[f] = it == face_decision_.end() ? int8_t(-1) : it->second;
+    }
+    const CellCut cut = cut_boundary_cell(inside, value, joined);
     const Mc33Case mc = classify_mc33(inside, value, cut);
     ++stats_.cases[mc.name];
     if (mc.tunnel) ++stats_.tunnel_suspects;
@@ -184,12 +336,12 @@ class MeshAssembler {
       }
     for (const CellPiece& piece : cut.pieces) {
       ++stats_.pieces;
-      emit_piece(cell, corner, local, piece, piece.inside ? inner : outer);
+      emit_piece(cell, corner, local, piece, piece.inside ? inner : outer, mc.name);
     }
   }
 
   void emit_piece(const Cell& cell, const std::array<LatticeIndex, 8>& corner, const std::array<uint32_t, 20>& local,
-                  const CellPiece& piece, int region) {
+                  const CellPiece& piece, int region, const std::string& case_name) {
     PolyhedronFaces poly;
     std::vector<uint32_t> all;
     for (const auto& face : piece.faces) {
@@ -217,29 +369,17 @@ class MeshAssembler {
         return lattice_vertex(lattice_mid(corner[face[0]], corner[face[2]]));  // an uncut cube face
       return derived_face_point(poly.faces[f]);
     };
-    const size_t first_vertex = mesh_.vertices.size();
-    const size_t first_hex = mesh_.hexes.size();
     points.centre = add_vertex(average(all));
     std::vector<Hex> hexes;
     midpoint_subdivide(poly, points, hexes);
-    bool ok = std::all_of(hexes.begin(), hexes.end(), [&](const Hex& h) { return hex_positive(mesh_.vertices, h); });
-    if (!ok) {
+    if (!std::all_of(hexes.begin(), hexes.end(), [&](const Hex& h) { return hex_positive(mesh_.vertices, h); })) {
       ++stats_.centre_retries;
-      // The centre enters only the centre corner: try the average of the face centroids, then points pulled
-      // towards it from the vertex average.
-      Vec3 face_avg;
-      for (const Hex& h : hexes) face_avg += mesh_.vertices[h[2]] + mesh_.vertices[h[5]] + mesh_.vertices[h[7]];
-      face_avg = (1.0 / (3 * hexes.size())) * face_avg;
-      const Vec3 vert_avg = mesh_.vertices[points.centre];
-      for (double w : {1.0, 0.5, 0.75, 0.25, 1.5}) {
-        mesh_.vertices[points.centre] = vert_avg + w * (face_avg - vert_avg);
-        ok = std::all_of(hexes.begin(), hexes.end(), [&](const Hex& h) { return hex_positive(mesh_.vertices, h); });
-        if (ok) break;
+      search_centre(hexes, mesh_.vertices, points.centre);
+      if (!std::all_of(hexes.begin(), hexes.end(), [&](const Hex& h) { return hex_positive(mesh_.vertices, h); })) {
+        ++stats_.inverted_pieces;
+        ++stats_.inverted_piece_cases[case_name];
       }
-      if (!ok) ++stats_.inverted_pieces;
     }
-    (void)first_vertex;
-    (void)first_hex;
     for (const Hex& h : hexes) add_hex(h, region, cell.level + 1);
   }
 
@@ -287,6 +427,8 @@ class MeshAssembler {
   std::unordered_map<std::pair<uint64_t, uint64_t>, uint32_t, PairHash> derived_edges_;
   std::unordered_map<std::vector<uint32_t>, uint32_t, VectorHash> derived_faces_;
   std::vector<std::pair<LatticeIndex, uint32_t>> lattice_boxes_;
+  std::unordered_map<std::pair<uint64_t, uint64_t>, int8_t, PairHash> face_decision_;
+  std::unordered_map<uint64_t, int32_t> snapped_;  // lattice key -> region after snapping
 };
 
 }  // namespace

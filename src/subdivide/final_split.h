@@ -22,6 +22,7 @@ namespace hexref {
 
 struct FinalSplitOptions {
   double cut_clamp = 0.1;  // cut points stay within [clamp, 1 - clamp] of their cell edge
+  double snap_band = 0;    // corners this close to the surface may be snapped across it (the pipeline sets it)
 };
 
 struct FinalSplitStats {
@@ -29,9 +30,13 @@ struct FinalSplitStats {
   int64_t hidden_boundary_cells = 0;   // meet the surface but all corners in one region (MC case 0)
   int64_t multi_surface_cells = 0;     // corners in regions no single surface separates (refused: error)
   int64_t tunnel_suspects = 0;         // the trilinear interpolant may join two pieces (S38 split candidates)
-  int64_t centre_retries = 0;          // pieces whose first centre inverted a corner
+  int64_t bridge_flips = 0;            // ambiguous faces separated to avoid a bridge piece
+  int64_t snapped_corners = 0;         // BOUNDARY corners moved across the surface to remove a kept bridge
+  int64_t bridges_kept = 0;            // bridge pieces no flip could avoid (their centre is searched)
+  int64_t centre_retries = 0;          // pieces whose vertex-average centre inverted a corner (then searched)
   int64_t inverted_pieces = 0;         // pieces no centre could make positive
   std::map<std::string, int64_t> cases;  // MC33 case id -> cells
+  std::map<std::string, int64_t> inverted_piece_cases;  // MC33 case id -> pieces left inverted
 };
 
 HexMesh build_final_mesh(const CellTree& tree, const SurfaceIndex& surfaces, const CornerField& corners,

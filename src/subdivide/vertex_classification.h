@@ -18,7 +18,7 @@ namespace hexref {
 struct CornerData {
   int32_t region = 0;
   VertexClass vclass = VertexClass::Out;
-  double distance = 0;  // floating point |d|, measured at corners of boundary leaves only (else 0)
+  double distance = 0;  // floating point |d|, measured at corners of leaves at the leaf level only (else 0)
 };
 
 struct CornerField {
