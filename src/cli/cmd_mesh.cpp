@@ -35,6 +35,7 @@ const std::vector<OptionSpec> kMeshOptions = {
     {"--threads", true, "worker threads (default: all cores); output is identical for every count"},
     {"--msh-version", true, "4.1 (default) | 2.2 for .msh output"},
     {"--cut-clamp", true, "cut points stay in [c, 1-c] of their cell edge (default 0.1)"},
+    {"--extra-levels", true, "levels a run may add when two surfaces share a cell (default 2)"},
     {"--snap-factor", true, "BOUNDARY corners within this many tolerances may be snapped across the surface to avoid a bridge piece (default 1)"},
     {"--keep-invalid", false, "write the mesh even when an invariant fails (exit code stays 1)"},
     {"--quiet", false, "no progress on the terminal"},
@@ -76,6 +77,8 @@ MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
   o.final_split.cut_clamp = args.number("--cut-clamp", 0.1);
   if (!(o.final_split.cut_clamp >= 0.01 && o.final_split.cut_clamp <= 0.45))
     throw Error(ErrorKind::BadOption, "--cut-clamp must be in [0.01, 0.45]");
+  o.extra_levels = args.integer("--extra-levels", 2);
+  if (o.extra_levels < 0 || o.extra_levels > 4) throw Error(ErrorKind::BadOption, "--extra-levels must be in [0, 4]");
   o.snap_factor = args.number("--snap-factor", 1.0);
   if (!(o.snap_factor >= 0 && o.snap_factor <= 2)) throw Error(ErrorKind::BadOption, "--snap-factor must be in [0, 2]");
   if (args.integer("--smooth", 0) != 0)
@@ -147,6 +150,9 @@ int cmd_mesh(const std::vector<std::string>& argv) {
       write_cross_section_png(*args.value("--picture"), result.mesh, pin.domain, z, 900);
     }
   }
+  if (result.levels_raised)
+    std::printf("hexref mesh: levels raised by %d: two surfaces passed through one cell at %d levels\n",
+                result.levels_raised, result.tolerance.levels - result.levels_raised);
   std::printf("hexref mesh: %zu hexes, %zu vertices, %zu hanging nodes, %d levels (tolerance %.6g), min scaled Jacobian "
               "%.4f, %lld inverted\n",
               result.mesh.hexes.size(), result.mesh.vertices.size(), result.mesh.hanging.size(), result.tolerance.levels,

@@ -90,29 +90,50 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
                          ? round_tolerance(options.tolerance, longest, options.rounding, Lattice::kMaxLevels)
                          : tolerance_from_levels(options.levels, longest);
   const int levels = result.tolerance.levels;
+  if (levels + options.extra_levels > Lattice::kMaxLevels)
+    throw Error(ErrorKind::BadOption, "levels plus extra levels exceed " + std::to_string(Lattice::kMaxLevels));
 
   say("octree");
-  const SurfaceIndex surfaces(input.objects, input.nesting_depth, input.domain, levels + 1);
+  const SurfaceIndex surfaces(input.objects, input.nesting_depth, input.domain, levels + 1 + options.extra_levels);
   for (int k = 0; k < surfaces.objects(); ++k) result.parent_region.push_back(surfaces.parent_region(k + 1));
   clock.lap("octree");
 
-  say("subdivision");
-  const Lattice lattice(input.domain, levels);
-  const CellTree tree(lattice, options.split, [&](LatticeIndex lo, LatticeIndex hi) {
-    return surfaces.any_meets_box(Box3{lattice.point(lo), lattice.point(hi)});
-  });
-  result.tree = tree.stats();
-  clock.lap("subdivision");
-
-  say("classification");
-  const CornerField corners = classify_leaf_corners(tree, surfaces, result.tolerance.rounded, result.classification);
-  clock.lap("classification");
-
-  say("final split");
-  FinalSplitOptions split_options = options.final_split;
-  split_options.snap_band = options.snap_factor * result.tolerance.rounded;
-  result.mesh = build_final_mesh(tree, surfaces, corners, split_options, result.final_split);
-  clock.lap("final_split");
+  // S38: when two surfaces pass through one leaf, split further; the cut-cell construction needs every cut
+  // face between cells of one level, so the whole mesh goes one level deeper (at most extra_levels times).
+  for (int extra = 0;; ++extra) {
+    const int attempt_levels = levels + extra;
+    const Lattice lattice(input.domain, attempt_levels);
+    say("subdivision (" + std::to_string(attempt_levels) + " levels)");
+    const CellTree tree(lattice, options.split, [&](LatticeIndex lo, LatticeIndex hi) {
+      return surfaces.any_meets_box(Box3{lattice.point(lo), lattice.point(hi)});
+    });
+    result.tree = tree.stats();
+    clock.lap("subdivision");
+    say("classification");
+    const RoundedTolerance attempt_tolerance = tolerance_from_levels(attempt_levels, longest);
+    result.classification = {};
+    const CornerField corners = classify_leaf_corners(tree, surfaces, attempt_tolerance.rounded, result.classification);
+    clock.lap("classification");
+    say("final split");
+    FinalSplitOptions split_options = options.final_split;
+    split_options.snap_band = options.snap_factor * attempt_tolerance.rounded;
+    result.final_split = {};
+    try {
+      result.mesh = build_final_mesh(tree, surfaces, corners, split_options, result.final_split);
+    } catch (const SurfacesTooClose&) {
+      clock.lap("final_split");
+      if (extra >= options.extra_levels) throw;
+      continue;
+    }
+    clock.lap("final_split");
+    result.levels_raised = extra;
+    if (extra > 0) {
+      const double requested = result.tolerance.requested;
+      result.tolerance = tolerance_from_levels(attempt_levels, longest);
+      result.tolerance.requested = requested;
+    }
+    break;
+  }
 
   say("invariants");
   const HexMesh& m = result.mesh;

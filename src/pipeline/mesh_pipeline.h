@@ -26,6 +26,7 @@ struct MeshOptions {
   ToleranceRounding rounding = ToleranceRounding::Linear;
   SplitMode split = SplitMode::Adaptive;
   FinalSplitOptions final_split;
+  int extra_levels = 2;      // S38: how many levels deeper a run may go when two surfaces share a cell
   double snap_factor = 1.0;  // corners within snap_factor * tolerance_rounded may be snapped (1: the BOUNDARY band)
   CheckLevel check = CheckLevel::Cheap;
 };
@@ -51,7 +52,8 @@ struct RegionVolume {
 
 struct MeshResult {
   HexMesh mesh;
-  RoundedTolerance tolerance;
+  RoundedTolerance tolerance;   // the levels actually used (requested + levels_raised)
+  int levels_raised = 0;
   Box3 domain;
   std::vector<int> parent_region;  // per object
   CellTreeStats tree;

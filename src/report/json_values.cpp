@@ -47,6 +47,7 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
   p["tolerance_rounded"] = result.tolerance.rounded;
   p["tolerance_relative"] = result.tolerance.relative;
   p["levels"] = result.tolerance.levels;
+  p["levels_raised"] = result.levels_raised;
   p["domain"] = {vec(result.domain.lo), vec(result.domain.hi)};
   p["band"] = result.tolerance.rounded;
   report["parameters"] = p;

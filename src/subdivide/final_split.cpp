@@ -262,7 +262,7 @@ class MeshAssembler {
     }
     ++stats_.multi_surface_cells;
     const Vec3 p = lattice_.point(cell.origin);
-    throw Error(ErrorKind::InvariantViolated,
+    throw SurfacesTooClose(ErrorKind::InvariantViolated,
                 "two surfaces pass through one cell near (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ", " +
                     std::to_string(p.z) + "): the objects are closer than the tolerance resolves; use a smaller "
                     "--tolerance or more --levels");

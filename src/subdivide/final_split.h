@@ -13,6 +13,7 @@
 #include <map>
 #include <string>
 
+#include "core/error.h"
 #include "core/hex_mesh.h"
 #include "octree/surface_index.h"
 #include "subdivide/cell_tree.h"
@@ -37,6 +38,13 @@ struct FinalSplitStats {
   int64_t inverted_pieces = 0;         // pieces no centre could make positive
   std::map<std::string, int64_t> cases;  // MC33 case id -> cells
   std::map<std::string, int64_t> inverted_piece_cases;  // MC33 case id -> pieces left inverted
+};
+
+// Thrown when a leaf's corners lie in regions that no single surface separates: two surfaces pass through one
+// cell closer than the resolution (S38: such cells need further splitting).
+class SurfacesTooClose : public Error {
+ public:
+  using Error::Error;
 };
 
 HexMesh build_final_mesh(const CellTree& tree, const SurfaceIndex& surfaces, const CornerField& corners,
