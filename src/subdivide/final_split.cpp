@@ -98,7 +98,7 @@ class MeshAssembler {
   // becomes a cut cell and every new cut face has a neighbour of the same level.
   bool snap_corner(LatticeIndex p, int inner, int outer) {
     const CornerData& d = corners_.at(p);
-    if (!(d.distance <= options_.snap_band)) return false;
+    if (!(d.distance <= options_.snap_band) || snapped_.count(Lattice::key(p))) return false;  // once per corner
     const uint32_t n = lattice_.n();
     for (int o = 0; o < 8; ++o) {
       const int64_t qi = int64_t(p.i) - ((o & 1) ? 0 : 1), qj = int64_t(p.j) - ((o & 2) ? 0 : 1),
@@ -151,8 +151,9 @@ class MeshAssembler {
   // Face decisions are global: the asymptotic decider's choice, flipped on a face whose joined region makes a
   // bridge piece in one of its cells unless the flip makes a bridge in the other (boundary_cell.h).
   void decide_ambiguous_faces() {
-    for (int round = 0; round < 8; ++round)
-      if (!decide_faces_once(round + 1 < 8)) break;
+    constexpr int kRounds = 32;  // snapping one corner can make a new bridge next to it; bounded
+    for (int round = 0; round < kRounds; ++round)
+      if (!decide_faces_once(round + 1 < kRounds)) break;
   }
 
   // One round: decider, bridge flips; with `snap`, snap a corner of each face whose bridge no flip avoids and
