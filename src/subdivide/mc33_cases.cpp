@@ -116,13 +116,13 @@ std::string subcase_name(int base, int ambiguous, int joined, bool tunnel) {
       if (joined == 3) return b + ".4" + t;
       return b + "." + std::to_string(joined + 1);
     case 10: return (joined == 1) ? b + ".2" : b + ".1" + t;
-    case 12: return (joined == 1) ? b + ".2" : b + ".1" + t;
+    case 12: return joined == 2 ? b + ".3" : (joined == 1 ? b + ".2" : b + ".1" + t);
     case 13:
       if (ambiguous != 6) return b;
       if (joined == 0 || joined == 6) return b + ".1";
       if (joined == 1 || joined == 5) return b + ".2";
       if (joined == 2 || joined == 4) return b + ".3";
-      return tunnel ? b + ".5" : b + ".4";
+      return tunnel ? b + ".5.2" : b + ".4";  // 13.5.1 (disks) is not told apart from 13.4
     default: return b;
   }
 }

@@ -160,3 +160,30 @@ TEST(BoundaryCell, CompareProductsIsExact) {
 
 }  // namespace
 }  // namespace hexref
+
+namespace hexref {
+namespace {
+
+// Every MC33 configuration the classifier can name shows up over random corner values on all 256 patterns.
+TEST(BoundaryCell, SubcasesCoverTheMc33Configurations) {
+  std::mt19937_64 rng(33);
+  std::uniform_real_distribution<double> mag(0.01, 1.0);
+  std::set<std::string> seen;
+  for (int bits = 1; bits < 255; ++bits)
+    for (int trial = 0; trial < 400; ++trial) {
+      std::array<bool, 8> in;
+      std::array<double, 8> v;
+      for (int c = 0; c < 8; ++c) { in[c] = (bits >> c) & 1; v[c] = mag(rng); }
+      const CellCut cut = cut_boundary_cell(in, v);
+      seen.insert(classify_mc33(in, v, cut).name);
+    }
+  const std::set<std::string> expected = {"1", "2", "3.1", "3.2", "4.1.1", "4.1.2", "5", "6.1.1", "6.1.2", "6.2",
+                                          "7.1", "7.2", "7.3", "7.4.1", "7.4.2", "8", "9", "10.1.1", "10.1.2", "10.2",
+                                          "11", "12.1.1", "12.1.2", "12.2", "12.3", "13.1", "13.2", "13.3", "13.4",
+                                          "13.5.2", "14"};
+  for (const auto& name : seen) EXPECT_TRUE(expected.count(name)) << "unexpected " << name;
+  for (const auto& name : expected) EXPECT_TRUE(seen.count(name)) << "never produced: " << name;
+}
+
+}  // namespace
+}  // namespace hexref
