@@ -36,6 +36,7 @@ const std::vector<OptionSpec> kMeshOptions = {
     {"--msh-version", true, "4.1 (default) | 2.2 for .msh output"},
     {"--cut-clamp", true, "cut points stay in [c, 1-c] of their cell edge (default 0.1)"},
     {"--extra-levels", true, "levels a run may add when two surfaces share a cell (default 2)"},
+    {"--split-tunnels", false, "S38 literally: while tunnel cells remain, mesh one level deeper (within --extra-levels)"},
     {"--snap-factor", true, "BOUNDARY corners within this many tolerances may be snapped across the surface to avoid a bridge piece (default 1)"},
     {"--keep-invalid", false, "write the mesh even when an invariant fails (exit code stays 1)"},
     {"--quiet", false, "no progress on the terminal"},
@@ -79,6 +80,7 @@ MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
     throw Error(ErrorKind::BadOption, "--cut-clamp must be in [0.01, 0.45]");
   o.extra_levels = args.integer("--extra-levels", 2);
   if (o.extra_levels < 0 || o.extra_levels > 4) throw Error(ErrorKind::BadOption, "--extra-levels must be in [0, 4]");
+  o.split_tunnels = args.has("--split-tunnels");
   o.snap_factor = args.number("--snap-factor", 1.0);
   if (!(o.snap_factor >= 0 && o.snap_factor <= 2)) throw Error(ErrorKind::BadOption, "--snap-factor must be in [0, 2]");
   if (args.integer("--smooth", 0) != 0)
@@ -87,6 +89,7 @@ MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
   if (args.has("--merge-angle")) throw Error(ErrorKind::BadOption, "--merge-angle: cell merging is not built yet (issue 4)");
   parameters = {{"split", split}, {"check", check}, {"scaffold", "cuboid"}, {"smooth", 0}, {"features", false},
                 {"cut_clamp", o.final_split.cut_clamp}, {"snap_factor", o.snap_factor},
+                {"split_tunnels", o.split_tunnels}, {"extra_levels", o.extra_levels},
                 {"tolerance_rounding", args.value("--tolerance-rounding").value_or("linear")}};
   return o;
 }
@@ -151,8 +154,8 @@ int cmd_mesh(const std::vector<std::string>& argv) {
     }
   }
   if (result.levels_raised)
-    std::printf("hexref mesh: levels raised by %d: two surfaces passed through one cell at %d levels\n",
-                result.levels_raised, result.tolerance.levels - result.levels_raised);
+    std::printf("hexref mesh: levels raised by %d from %d: %s\n", result.levels_raised,
+                result.tolerance.levels - result.levels_raised, result.raise_reason.c_str());
   std::printf("hexref mesh: %zu hexes, %zu vertices, %zu hanging nodes, %d levels (tolerance %.6g), min scaled Jacobian "
               "%.4f, %lld inverted\n",
               result.mesh.hexes.size(), result.mesh.vertices.size(), result.mesh.hanging.size(), result.tolerance.levels,

@@ -123,9 +123,15 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
     } catch (const SurfacesTooClose&) {
       clock.lap("final_split");
       if (extra >= options.extra_levels) throw;
+      result.raise_reason = "two surfaces passed through one cell";
       continue;
     }
     clock.lap("final_split");
+    // S38 literal: tunnel cells are split further (the whole run one level deeper, see spec/subdivision.md).
+    if (options.split_tunnels && result.final_split.tunnel_suspects > 0 && extra < options.extra_levels) {
+      result.raise_reason = "tunnel cells remained (--split-tunnels)";
+      continue;
+    }
     result.levels_raised = extra;
     if (extra > 0) {
       const double requested = result.tolerance.requested;
@@ -154,6 +160,8 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
   const JacobianSummary q = summarize_jacobians(m);
   result.inverted = q.inverted;
   result.min_scaled_jacobian = q.min_scaled_jacobian;
+  result.mean_scaled_jacobian = q.mean_scaled_jacobian;
+  result.max_condition = q.max_condition;
   measure_volumes(input, result);
   measure_accuracy(input, surfaces, result);
   clock.lap("measurements");

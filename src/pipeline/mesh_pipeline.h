@@ -27,6 +27,7 @@ struct MeshOptions {
   SplitMode split = SplitMode::Adaptive;
   FinalSplitOptions final_split;
   int extra_levels = 2;      // S38: how many levels deeper a run may go when two surfaces share a cell
+  bool split_tunnels = false;  // S38 literal: go one level deeper while tunnel cells remain (costly)
   double snap_factor = 1.0;  // corners within snap_factor * tolerance_rounded may be snapped (1: the BOUNDARY band)
   CheckLevel check = CheckLevel::Cheap;
 };
@@ -54,6 +55,7 @@ struct MeshResult {
   HexMesh mesh;
   RoundedTolerance tolerance;   // the levels actually used (requested + levels_raised)
   int levels_raised = 0;
+  std::string raise_reason;  // why the last raise happened
   Box3 domain;
   std::vector<int> parent_region;  // per object
   CellTreeStats tree;
@@ -66,6 +68,8 @@ struct MeshResult {
   double max_distance_surface_to_mesh = 0;
   int64_t inverted = 0;
   double min_scaled_jacobian = 0;
+  double mean_scaled_jacobian = 0;
+  double max_condition = 0;
   std::vector<StageTiming> timings;
   bool ok() const {
     for (const auto& r : invariants)

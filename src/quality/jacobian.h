@@ -9,11 +9,15 @@
 namespace hexref {
 
 double scaled_jacobian(const HexMesh& mesh, size_t hex);
+// The 3D condition number ||J||_F ||J^-1||_F / 3, maximised over the 8 corners (1 for a cube; +infinity for a
+// corner with a non-positive determinant: degenerate is never reported as good).
+double condition_number(const HexMesh& mesh, size_t hex);
 
 struct JacobianSummary {
   int64_t inverted = 0;  // hexes with a corner determinant <= 0 (exact)
   double min_scaled_jacobian = 1;
   double mean_scaled_jacobian = 0;
+  double max_condition = 1;
 };
 JacobianSummary summarize_jacobians(const HexMesh& mesh);
 

@@ -1,5 +1,7 @@
 #include "report/json_values.h"
 
+#include <cmath>
+
 namespace hexref {
 
 namespace {
@@ -48,6 +50,7 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
   p["tolerance_relative"] = result.tolerance.relative;
   p["levels"] = result.tolerance.levels;
   p["levels_raised"] = result.levels_raised;
+  if (result.levels_raised) p["levels_raised_because"] = result.raise_reason;
   p["domain"] = {vec(result.domain.lo), vec(result.domain.hi)};
   p["band"] = result.tolerance.rounded;
   report["parameters"] = p;
@@ -82,7 +85,11 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
                            {"inverted_pieces", s.inverted_pieces},
                            {"inverted_piece_cases", s.inverted_piece_cases},
                            {"mc33_cases", s.cases}};
-  report["quality"] = {{"inverted", result.inverted}, {"min_scaled_jacobian", result.min_scaled_jacobian}};
+  report["quality"] = {{"inverted", result.inverted},
+                       {"min_scaled_jacobian", result.min_scaled_jacobian},
+                       {"mean_scaled_jacobian", result.mean_scaled_jacobian},
+                       {"max_condition", std::isfinite(result.max_condition) ? nlohmann::json(result.max_condition)
+                                                                              : nlohmann::json("inf")}};
   nlohmann::json volumes = nlohmann::json::array();
   for (const auto& v : result.region_volumes)
     volumes.push_back({{"region", v.region}, {"mesh", v.mesh}, {"exact", v.exact},
