@@ -16,7 +16,7 @@ const char* kUsage =
     "  info FILE... [--json]          objects, genus, exact volume, validation and repairs\n"
     "  mesh FILE... -o OUT [options]  the all-hex mesh of the domain box (see hexref mesh --help)\n"
     "  example NAME -o FILE           write a bundled example surface (hexref example --list)\n"
-    "  check MESH [--surface F...]    the invariants of any hex mesh (issue 6: not built yet)\n"
+    "  check MESH [--surface F...]    the invariants of any hex mesh (the oracle)\n"
     "  tet2hex FILE... -o OUT         the TetGen tet-to-hex reference (issue 6: not built yet)\n\n"
     "  --version, --help\n";
 

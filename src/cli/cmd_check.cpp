@@ -1,0 +1,79 @@
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/args.h"
+#include "cli/commands.h"
+#include "core/error.h"
+#include "invariants/check_mesh.h"
+#include "io/hex_mesh_io.h"
+#include "report/json_values.h"
+
+namespace hexref::cli {
+
+namespace {
+const std::vector<OptionSpec> kCheckOptions = {
+    {"--surface", true, "an input surface the mesh must conform to (repeat for several files)", true},
+    {"--tolerance", true, "distance tolerance in model units (default: the longest interface edge)"},
+    {"--json", false, "print the result as JSON"},
+    {"--help", false, "this help"},
+};
+}  // namespace
+
+int cmd_check(const std::vector<std::string>& argv) {
+  const Args args(argv, kCheckOptions);
+  if (args.has("--help")) {
+    std::fputs(help_text("hexref check MESH [--surface FILE...] [--tolerance T] [--json]\n"
+                         "exit 0: every invariant holds; 1: some do not (listed); 2: unreadable input or bad usage",
+                         kCheckOptions)
+                   .c_str(),
+               stdout);
+    return 0;
+  }
+  if (args.positional().size() != 1) throw Error(ErrorKind::BadOption, "hexref check takes one MESH");
+  const HexMesh mesh = read_hex_mesh(args.positional()[0]);
+  CheckMeshOptions options;
+  options.tolerance = args.number("--tolerance", 0);
+  if (args.has("--tolerance") && !(options.tolerance > 0)) throw Error(ErrorKind::BadOption, "--tolerance must be positive");
+  SurfaceExpectation expectation;
+  const bool with_surfaces = args.has("--surface");
+  if (with_surfaces) {
+    std::vector<std::string> notes;
+    const LoadedInput input = load_surfaces(args.values("--surface"), notes);
+    expectation.objects = input.objects;
+    for (const auto& info : input.info) {
+      expectation.nesting_depth.push_back(info.orientation.nesting_depth);
+      expectation.euler.push_back(info.topology.euler);
+    }
+  }
+  const CheckMeshResult result = check_mesh(mesh, with_surfaces ? &expectation : nullptr, options);
+  if (args.has("--json")) {
+    nlohmann::json j;
+    j["mesh"] = {{"file", args.positional()[0]}, {"vertices", mesh.vertices.size()}, {"hexes", mesh.hexes.size()},
+                 {"hanging_nodes", mesh.hanging.size()}};
+    j["ok"] = result.ok();
+    if (with_surfaces)
+      j["distances"] = {{"tolerance", result.tolerance},
+                        {"max_distance_mesh_to_surface", result.max_distance_mesh_to_surface},
+                        {"max_distance_surface_to_mesh", result.max_distance_surface_to_mesh}};
+    nlohmann::json inv = nlohmann::json::array();
+    for (const auto& r : result.invariants) inv.push_back(invariant_json(r));
+    j["invariants"] = inv;
+    std::printf("%s\n", j.dump(2).c_str());
+  } else {
+    std::printf("%s: %zu hexes, %zu vertices, %zu hanging nodes\n", args.positional()[0].c_str(), mesh.hexes.size(),
+                mesh.vertices.size(), mesh.hanging.size());
+    for (const auto& r : result.invariants) {
+      std::printf("%-8s %-6s %lld checked, %lld violations: %s\n", r.id.c_str(), r.ok() ? "ok" : "FAILED",
+                  (long long)r.checked, (long long)r.violations, r.description.c_str());
+      for (const auto& e : r.examples) std::printf("           %s\n", e.detail.c_str());
+    }
+    if (with_surfaces)
+      std::printf("distances: mesh to surface %.6g, surface to mesh %.6g, tolerance %.6g\n",
+                  result.max_distance_mesh_to_surface, result.max_distance_surface_to_mesh, result.tolerance);
+    std::printf("%s\n", result.ok() ? "all invariants hold" : "some invariants do not hold");
+  }
+  return result.ok() ? 0 : 1;
+}
+
+}  // namespace hexref::cli

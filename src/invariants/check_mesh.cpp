@@ -1,0 +1,143 @@
+#include "invariants/check_mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "invariants/mesh_invariants.h"
+#include "octree/surface_index.h"
+#include "octree/triangle_octree.h"
+
+namespace hexref {
+
+namespace {
+
+Box3 bounds_of(const std::vector<Vec3>& v) {
+  Box3 b{v.empty() ? Vec3{} : v.front(), v.empty() ? Vec3{} : v.front()};
+  for (const Vec3& p : v)
+    for (int i = 0; i < 3; ++i) {
+      b.lo[i] = std::min(b.lo[i], p[i]);
+      b.hi[i] = std::max(b.hi[i], p[i]);
+    }
+  return b;
+}
+
+// Faces between hexes of different regions, as quads.
+std::vector<std::array<uint32_t, 4>> interface_quads(const HexMesh& mesh) {
+  std::map<std::array<uint32_t, 4>, std::pair<int64_t, std::array<uint32_t, 4>>> faces;
+  std::vector<std::array<uint32_t, 4>> out;
+  for (size_t e = 0; e < mesh.hexes.size(); ++e)
+    for (int f = 0; f < 6; ++f) {
+      std::array<uint32_t, 4> c, k;
+      for (int i = 0; i < 4; ++i) c[i] = mesh.hexes[e][kHexFaces[f][i]];
+      k = c;
+      std::sort(k.begin(), k.end());
+      auto [it, fresh] = faces.emplace(k, std::make_pair(static_cast<int64_t>(e), c));
+      if (!fresh && mesh.region[it->second.first] != mesh.region[e]) out.push_back(c);
+    }
+  return out;
+}
+
+// I-SIDE: every hex whose centre is farther than the tolerance from the surfaces carries the region the
+// centre lies in (exact: region by ray parity, distance by exact comparison).
+InvariantReport check_region_sides(const HexMesh& mesh, const SurfaceIndex& index, double tolerance) {
+  InvariantReport r{"I-SIDE", "each hex farther than the tolerance from the surfaces has the region its centre lies in", 0, 0, {}};
+  for (size_t e = 0; e < mesh.hexes.size(); ++e) {
+    Vec3 c;
+    for (uint32_t v : mesh.hexes[e]) c += mesh.vertices[v];
+    c = 0.125 * c;
+    if (index.compare_distance(c, tolerance) != Sign::Positive) continue;
+    ++r.checked;
+    const int expected = index.region_of(c);
+    if (expected != mesh.region[e]) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "hex %zu at (%.9g, %.9g, %.9g) has region %d, its centre lies in region %d", e, c.x,
+                    c.y, c.z, mesh.region[e], expected);
+      r.add_violation(static_cast<int64_t>(e), buf);
+    }
+  }
+  return r;
+}
+
+}  // namespace
+
+CheckMeshResult check_mesh(const HexMesh& mesh, const SurfaceExpectation* surfaces, const CheckMeshOptions& options) {
+  CheckMeshResult result;
+  result.bounds = bounds_of(mesh.vertices);
+  auto& inv = result.invariants;
+  inv.push_back(check_hex_vertices(mesh));
+  if (!inv.back().ok()) return result;  // ids out of range: nothing else can be evaluated safely
+  inv.push_back(check_jacobians(mesh));
+  inv.push_back(check_duplicate_vertices(mesh));
+  inv.push_back(check_unreferenced_vertices(mesh));
+  inv.push_back(check_conformity(mesh, result.bounds));
+  inv.push_back(check_volume(mesh, result.bounds, 1e-9));
+  if (!mesh.hanging.empty()) inv.push_back(check_hanging_nodes(mesh, 1e-9));
+  if (!surfaces) return result;
+
+  const int objects = static_cast<int>(surfaces->objects.size());
+  inv.push_back(check_regions(mesh, objects));
+  if (!inv.back().ok()) return result;
+  const auto quads = interface_quads(mesh);
+  result.tolerance = options.tolerance;
+  if (result.tolerance <= 0)
+    for (const auto& q : quads)
+      for (int i = 0; i < 4; ++i)
+        result.tolerance = std::max(result.tolerance, norm(mesh.vertices[q[i]] - mesh.vertices[q[(i + 1) % 4]]));
+  Box3 domain = result.bounds;
+  for (const auto& o : surfaces->objects)
+    for (const Vec3& p : o.mesh.vertices)
+      for (int i = 0; i < 3; ++i) {
+        domain.lo[i] = std::min(domain.lo[i], p[i]);
+        domain.hi[i] = std::max(domain.hi[i], p[i]);
+      }
+  const SurfaceIndex index(surfaces->objects, surfaces->nesting_depth, domain, 10);
+  std::vector<int> parent;
+  for (int k = 0; k < objects; ++k) parent.push_back(index.parent_region(k + 1));
+  inv.push_back(check_region_sides(mesh, index, result.tolerance));
+  std::vector<InterfaceTopology> topology;
+  inv.push_back(check_interfaces(mesh, parent, surfaces->euler, topology));
+
+  // I-DIST: two-sided distance between the interfaces and the surfaces, within the tolerance.
+  InvariantReport dist{"I-DIST", "interfaces and surfaces lie within the tolerance of each other (both ways)", 0, 0, {}};
+  SurfaceMesh iface;
+  iface.vertices = mesh.vertices;
+  for (const auto& q : quads) {
+    iface.triangles.push_back({q[0], q[1], q[2]});
+    iface.triangles.push_back({q[0], q[2], q[3]});
+  }
+  std::vector<bool> on(mesh.vertices.size(), false);
+  for (const auto& q : quads)
+    for (uint32_t v : q) on[v] = true;
+  for (size_t v = 0; v < on.size(); ++v)
+    if (on[v]) {
+      ++dist.checked;
+      const double d = index.distance(mesh.vertices[v]);
+      result.max_distance_mesh_to_surface = std::max(result.max_distance_mesh_to_surface, d);
+    }
+  if (!iface.triangles.empty()) {
+    const TriangleOctree tree(iface, domain, 10);
+    for (const auto& o : surfaces->objects)
+      for (const Vec3& p : o.mesh.vertices) {
+        ++dist.checked;
+        result.max_distance_surface_to_mesh =
+            std::max(result.max_distance_surface_to_mesh, std::sqrt(tree.nearest(p).squared_distance));
+      }
+  }
+  char buf[200];
+  if (result.max_distance_mesh_to_surface > result.tolerance) {
+    std::snprintf(buf, sizeof buf, "an interface vertex lies %.6g from the surfaces (tolerance %.6g)",
+                  result.max_distance_mesh_to_surface, result.tolerance);
+    dist.add_violation(-1, buf);
+  }
+  if (result.max_distance_surface_to_mesh > result.tolerance) {
+    std::snprintf(buf, sizeof buf, "a surface vertex lies %.6g from the interfaces (tolerance %.6g)",
+                  result.max_distance_surface_to_mesh, result.tolerance);
+    dist.add_violation(-1, buf);
+  }
+  inv.push_back(dist);
+  return result;
+}
+
+}  // namespace hexref
