@@ -1,7 +1,9 @@
 #include <tbb/global_control.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "cli/args.h"
@@ -41,6 +43,29 @@ const std::vector<OptionSpec> kMeshOptions = {
     {"--quiet", false, "no progress on the terminal"},
     {"--help", false, "this help"},
 };
+
+// Refuses an output that cannot be written before any work is done: otherwise a failure after meshing
+// would leave the outputs written before it (the report, the mesh) next to an exit code of 2. What this
+// cannot foresee (a full disk, a folder removed meanwhile) still fails in the atomic writer.
+void check_writable(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path p(path);
+  const fs::path folder = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  if (!p.has_filename()) throw Error(ErrorKind::WriteFailed, "cannot write '" + path + "': not a file name", path);
+  if (!fs::is_directory(folder, ec))
+    throw Error(ErrorKind::WriteFailed, "cannot write '" + path + "': folder '" + folder.string() + "' does not exist", path);
+  if (::access(folder.c_str(), W_OK | X_OK) != 0)
+    throw Error(ErrorKind::WriteFailed, "cannot write '" + path + "': folder '" + folder.string() + "' is not writable", path);
+  if (fs::is_directory(p, ec)) throw Error(ErrorKind::WriteFailed, "cannot write '" + path + "': it is a folder", path);
+}
+
+bool ends_with_png(const std::string& path) {
+  if (path.size() < 4) return false;
+  std::string ext = path.substr(path.size() - 4);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".png";
+}
 
 Box3 cube_around(const Box3& b) {
   const double side = b.longest_side();
@@ -108,6 +133,19 @@ int cmd_mesh(const std::vector<std::string>& argv) {
   else throw Error(ErrorKind::BadOption, "--msh-version must be 4.1 or 2.2");
   if (hex_mesh_format(out).empty())  // refused before any work
     throw Error(ErrorKind::UnsupportedFormat, "cannot write '" + out + "': use .vtu .vtk .msh .inp .mesh or .hex");
+  if (args.has("--picture") && !ends_with_png(*args.value("--picture")))
+    throw Error(ErrorKind::UnsupportedFormat, "cannot write '" + *args.value("--picture") + "': the picture is a .png");
+  std::vector<std::filesystem::path> outputs;
+  for (const char* option : {"-o", "--report", "--picture"}) {
+    if (!args.has(option)) continue;
+    check_writable(*args.value(option));
+    std::error_code ec;
+    auto p = std::filesystem::weakly_canonical(*args.value(option), ec);
+    if (ec) p = std::filesystem::path(*args.value(option)).lexically_normal();
+    for (const auto& q : outputs)
+      if (p == q) throw Error(ErrorKind::BadOption, std::string(option) + ": '" + *args.value(option) + "' is already an output of this run");
+    outputs.push_back(p);
+  }
   nlohmann::json parameters;
   const MeshOptions options = mesh_options(args, parameters);
   std::unique_ptr<tbb::global_control> threads;
