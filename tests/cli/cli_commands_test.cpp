@@ -41,7 +41,7 @@ TEST(CliCommands, NoCommandAndUnknownCommandExitTwo) {
 
 TEST(CliCommands, ReservedCommandsRefuse) {
   const auto dir = scratch_dir("reserved");
-  for (const char* command : {"check", "tet2hex"}) {
+  for (const char* command : {"tet2hex"}) {
     const CommandResult r = run_hexref({command, (dir / "x.vtu").string(), "-o", (dir / "y.vtu").string()});
     EXPECT_EQ(r.exit_code, 2) << command << ": " << r.output;
     EXPECT_NE(r.output.find("[bad-option]"), std::string::npos) << r.output;
