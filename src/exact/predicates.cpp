@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "exact/error_free.h"
+
 namespace hexref::exact {
 namespace {
 
@@ -54,6 +56,11 @@ Sign orient2d(double ax, double ay, double bx, double by, double cx, double cy) 
     if (-det > bound) return Sign::Negative;
   }
   if (bound == 0 && !tiny(bx - ax) && !tiny(by - ay) && !tiny(cx - ax) && !tiny(cy - ay)) return Sign::Zero;
+  // Two equal points make the determinant exactly zero (a zero or repeated column): frequent where octree box
+  // corners coincide with lattice vertices.
+  if ((bx == cx && by == cy) || (ax == bx && ay == by) || (ax == cx && ay == cy)) return Sign::Zero;
+  Sign exact_sign;
+  if (exact_det2_of_differences(bx, ax, cy, ay, by, ay, cx, ax, exact_sign)) return exact_sign;
   return orient2d_exact(ax, ay, bx, by, cx, cy);
 }
 

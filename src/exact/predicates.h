@@ -1,8 +1,10 @@
 // Exact geometric predicates on double inputs.
 //
 // Arithmetic: each predicate is evaluated first in double precision with a forward error bound
-// (Shewchuk's static bounds, "A" stage); when the result cannot be certified it is recomputed exactly
-// with GMP rationals (every double is a rational, so the fallback is exact). The answer is the sign of
+// (Shewchuk's static bounds, "A" stage); when the result cannot be certified, orient2d first answers
+// Zero for two equal points, then tries an error-free check (exact/error_free.h: every difference and
+// product exact, then compare), and otherwise
+// the determinant is recomputed exactly with GMP rationals (every double is a rational, so the fallback is exact). The answer is the sign of
 // the exact determinant of the given doubles, always.
 #pragma once
 #include "core/sign.h"

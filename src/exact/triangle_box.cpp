@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "exact/error_free.h"
 #include "exact/predicates.h"
 
 namespace hexref::exact {
@@ -24,6 +25,10 @@ Sign det2_of_differences(double pu, double pw, double qu, double qw, double ru, 
     if (det > bound) return Sign::Positive;
     if (-det > bound) return Sign::Negative;
   }
+  // A zero column (P == Q or R == S) makes the determinant exactly zero.
+  if ((pu == qu && pw == qw) || (ru == su && rw == sw)) return Sign::Zero;
+  Sign exact_sign;  // error-free when every difference and product is exact (lattice-aligned data)
+  if (exact_det2_of_differences(qu, pu, sw, rw, qw, pw, su, ru, exact_sign)) return exact_sign;
   const mpq_class l = (mpq_class(qu) - mpq_class(pu)) * (mpq_class(sw) - mpq_class(rw));
   const mpq_class r = (mpq_class(qw) - mpq_class(pw)) * (mpq_class(su) - mpq_class(ru));
   return sign_of_int(cmp(l, r));

@@ -3,7 +3,8 @@
 // Arithmetic: exact. The separating-axis theorem with the 13 candidate axes (3 box normals, the triangle
 // normal, the 9 products e_i x edge) is decided with exact signs only: box normals by double comparisons,
 // the triangle normal by orient3d at the two extreme box corners, the edge axes by 2x2 determinants of
-// coordinate differences (double filter with Shewchuk's orient2d bound, GMP fallback). Zero-length axes
+// coordinate differences (double filter with Shewchuk's orient2d bound, then a zero column or an error-free
+// check, exact/error_free.h, then GMP). Zero-length axes
 // never separate, so degenerate triangles and flat boxes (lo == hi in some coordinate) are handled too.
 // Complexity: O(1), about 20 filtered 2x2/3x3 determinants in the worst case.
 //

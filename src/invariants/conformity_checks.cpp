@@ -1,8 +1,10 @@
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
-#include <map>
-#include <set>
+#include <iterator>
 #include <string>
 
+#include "invariants/face_table.h"
 #include "invariants/mesh_invariants.h"
 #include "quality/hex_volume.h"
 
@@ -11,13 +13,6 @@ namespace hexref {
 namespace {
 
 using FaceKey = std::array<uint32_t, 4>;
-
-FaceKey sorted_face(const Hex& h, int f) {
-  FaceKey k;
-  for (int i = 0; i < 4; ++i) k[i] = h[kHexFaces[f][i]];
-  std::sort(k.begin(), k.end());
-  return k;
-}
 
 bool on_domain_boundary(const HexMesh& mesh, const FaceKey& face, const Box3& domain) {
   for (int axis = 0; axis < 3; ++axis)
@@ -30,65 +25,73 @@ bool on_domain_boundary(const HexMesh& mesh, const FaceKey& face, const Box3& do
 
 InvariantReport check_conformity(const HexMesh& mesh, const Box3& domain) {
   InvariantReport r{"I-CONF", "faces are shared by two hexes, lie on the domain box, or are covered through hanging nodes", 0, 0, {}};
-  // face -> (count, first hex)
-  std::map<FaceKey, std::pair<int, int64_t>> faces;
-  for (size_t e = 0; e < mesh.hexes.size(); ++e)
-    for (int f = 0; f < 6; ++f) {
-      auto& slot = faces[sorted_face(mesh.hexes[e], f)];
-      if (slot.first++ == 0) slot.second = static_cast<int64_t>(e);
-    }
-  std::map<std::pair<uint32_t, uint32_t>, uint32_t> edge_node;
-  std::map<FaceKey, uint32_t> face_node;
+  const FaceTable faces(mesh);
+  // Hanging-node constraints as sorted (key, vertex) lists; a repeated key keeps its last node, as a map would.
+  using EdgeNode = std::pair<std::pair<uint32_t, uint32_t>, uint32_t>;
+  using FaceNode = std::pair<FaceKey, uint32_t>;
+  std::vector<EdgeNode> edge_node;
+  std::vector<FaceNode> face_node;
   for (const HangingNode& h : mesh.hanging) {
-    if (h.kind == 2) edge_node[{std::min(h.masters[0], h.masters[1]), std::max(h.masters[0], h.masters[1])}] = h.vertex;
+    if (h.kind == 2) edge_node.push_back({{std::min(h.masters[0], h.masters[1]), std::max(h.masters[0], h.masters[1])}, h.vertex});
     if (h.kind == 4) {
       FaceKey k{h.masters[0], h.masters[1], h.masters[2], h.masters[3]};
       std::sort(k.begin(), k.end());
-      face_node[k] = h.vertex;
+      face_node.push_back({k, h.vertex});
     }
   }
-  std::set<FaceKey> covered;
+  auto by_key = [](const auto& a, const auto& b) { return a.first < b.first; };
+  std::stable_sort(edge_node.begin(), edge_node.end(), by_key);
+  std::stable_sort(face_node.begin(), face_node.end(), by_key);
+  auto lookup = [&](const auto& list, const auto& key, uint32_t& out) {
+    auto it = std::upper_bound(list.begin(), list.end(), key, [](const auto& k, const auto& x) { return k < x.first; });
+    if (it == list.begin() || std::prev(it)->first != key) return false;
+    out = std::prev(it)->second;
+    return true;
+  };
+  std::vector<bool> covered(faces.entries().size(), false);  // by the first entry of a group
   // A coarse face (a,b,c,d) with hanging centre m and edge nodes covers its 4 finer sub-faces.
-  for (const auto& [key, slot] : faces) {
-    if (slot.first != 1) continue;
-    auto it = face_node.find(key);
-    if (it == face_node.end()) continue;
-    const Hex& h = mesh.hexes[slot.second];
-    int f = 0;
-    while (sorted_face(h, f) != key) ++f;
-    std::array<uint32_t, 4> cyc;
-    for (int i = 0; i < 4; ++i) cyc[i] = h[kHexFaces[f][i]];
-    bool all = true;
-    std::vector<FaceKey> subs;
+  faces.for_each_group([&](const FaceTable::Group& g) {
+    if (g.size() != 1) return;
+    uint32_t centre;
+    if (!lookup(face_node, faces.key(g), centre)) return;
+    const std::array<uint32_t, 4> cyc = FaceTable::cyclic(mesh, faces.entries()[g.begin]);
+    std::array<uint32_t, 4> subs;
     for (int i = 0; i < 4; ++i) {
-      auto e1 = edge_node.find({std::min(cyc[i], cyc[(i + 1) % 4]), std::max(cyc[i], cyc[(i + 1) % 4])});
-      auto e0 = edge_node.find({std::min(cyc[i], cyc[(i + 3) % 4]), std::max(cyc[i], cyc[(i + 3) % 4])});
-      if (e1 == edge_node.end() || e0 == edge_node.end()) { all = false; break; }
-      FaceKey sub{cyc[i], e1->second, it->second, e0->second};
+      uint32_t e1, e0;
+      if (!lookup(edge_node, std::make_pair(std::min(cyc[i], cyc[(i + 1) % 4]), std::max(cyc[i], cyc[(i + 1) % 4])), e1) ||
+          !lookup(edge_node, std::make_pair(std::min(cyc[i], cyc[(i + 3) % 4]), std::max(cyc[i], cyc[(i + 3) % 4])), e0))
+        return;
+      FaceKey sub{cyc[i], e1, centre, e0};
       std::sort(sub.begin(), sub.end());
-      auto s = faces.find(sub);
-      if (s == faces.end() || s->second.first != 1) { all = false; break; }
-      subs.push_back(sub);
+      const FaceTable::Group s = faces.find(sub);
+      if (s.size() != 1) return;
+      subs[i] = s.begin;
     }
-    if (!all) continue;
-    covered.insert(key);
-    for (const FaceKey& s : subs) covered.insert(s);
-  }
-  for (const auto& [key, slot] : faces) {
+    covered[g.begin] = true;
+    for (uint32_t s : subs) covered[s] = true;
+  });
+  faces.for_each_group([&](const FaceTable::Group& g) {
     ++r.checked;
-    if (slot.first == 2 || covered.count(key)) continue;
-    if (slot.first == 1 && on_domain_boundary(mesh, key, domain)) continue;
-    r.add_violation(slot.second, "hex " + std::to_string(slot.second) + ": face (" + std::to_string(key[0]) + " " +
-                                     std::to_string(key[1]) + " " + std::to_string(key[2]) + " " + std::to_string(key[3]) +
-                                     ") is used by " + std::to_string(slot.first) + " hexes");
-  }
+    const FaceKey key = faces.key(g);
+    if (g.size() == 2 || covered[g.begin]) return;
+    if (g.size() == 1 && on_domain_boundary(mesh, key, domain)) return;
+    const int64_t first = static_cast<int64_t>(faces.entries()[g.begin].hex());
+    r.add_violation(first, "hex " + std::to_string(first) + ": face (" + std::to_string(key[0]) + " " +
+                               std::to_string(key[1]) + " " + std::to_string(key[2]) + " " + std::to_string(key[3]) +
+                               ") is used by " + std::to_string(g.size()) + " hexes");
+  });
   return r;
 }
 
 InvariantReport check_volume(const HexMesh& mesh, const Box3& domain, double relative_tolerance) {
   InvariantReport r{"I-VOL", "hex volumes sum to the domain volume", 0, 0, {}};
+  // Volumes in parallel, summed in hex order: the floating sum does not depend on the thread count.
+  std::vector<double> volume(mesh.hexes.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, mesh.hexes.size(), 2048), [&](const tbb::blocked_range<size_t>& b) {
+    for (size_t e = b.begin(); e != b.end(); ++e) volume[e] = hex_volume(mesh.vertices, mesh.hexes[e]);
+  });
   double sum = 0;
-  for (const Hex& h : mesh.hexes) sum += hex_volume(mesh.vertices, h);
+  for (double v : volume) sum += v;
   r.checked = static_cast<int64_t>(mesh.hexes.size());
   const Vec3 s = domain.size();
   const double expected = s.x * s.y * s.z;

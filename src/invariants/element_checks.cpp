@@ -23,8 +23,7 @@ bool ids_valid(const HexMesh& mesh, const Hex& h) {
 }
 }  // namespace
 
-InvariantReport check_jacobians(const HexMesh& mesh) {
-  InvariantReport r{"I-JAC", "every corner Jacobian determinant of every hex is positive (exact orient3d)", 0, 0, {}};
+std::vector<int8_t> nonpositive_corners(const HexMesh& mesh) {
   std::vector<int8_t> bad_corner(mesh.hexes.size(), -1);
   tbb::parallel_for(tbb::blocked_range<size_t>(0, mesh.hexes.size(), 1024), [&](const tbb::blocked_range<size_t>& b) {
     for (size_t e = b.begin(); e != b.end(); ++e) {
@@ -40,6 +39,11 @@ InvariantReport check_jacobians(const HexMesh& mesh) {
       }
     }
   });
+  return bad_corner;
+}
+
+InvariantReport jacobian_report(const HexMesh& mesh, const std::vector<int8_t>& bad_corner) {
+  InvariantReport r{"I-JAC", "every corner Jacobian determinant of every hex is positive (exact orient3d)", 0, 0, {}};
   r.checked = static_cast<int64_t>(mesh.hexes.size());
   for (size_t e = 0; e < bad_corner.size(); ++e)
     if (bad_corner[e] >= 0)
@@ -49,6 +53,8 @@ InvariantReport check_jacobians(const HexMesh& mesh) {
                                                      ": determinant <= 0");
   return r;
 }
+
+InvariantReport check_jacobians(const HexMesh& mesh) { return jacobian_report(mesh, nonpositive_corners(mesh)); }
 
 InvariantReport check_hex_vertices(const HexMesh& mesh) {
   InvariantReport r{"I-HEX8", "every hex has 8 distinct, valid vertex ids", 0, 0, {}};

@@ -1,8 +1,8 @@
 #include <algorithm>
-#include <map>
 #include <numeric>
 #include <string>
 
+#include "invariants/face_table.h"
 #include "invariants/mesh_invariants.h"
 
 namespace hexref {
@@ -18,46 +18,82 @@ int find(std::vector<int>& parent, int x) {
   return x;
 }
 
+// Sorted (key, quad * 4 + position) records stand in for maps from a key to the quads in insertion order.
+struct EdgeUse {
+  uint32_t a, b, use;
+  bool operator<(const EdgeUse& o) const { return a != o.a ? a < o.a : b != o.b ? b < o.b : use < o.use; }
+};
+
 InterfaceTopology analyse(int object, const std::vector<Quad>& quads, InvariantReport& r) {
   InterfaceTopology t;
   t.object = object;
   t.faces = static_cast<int64_t>(quads.size());
-  std::map<std::pair<uint32_t, uint32_t>, std::vector<int>> edges;
-  std::map<uint32_t, std::vector<int>> around;
+  std::vector<EdgeUse> edges;                      // (min, max) edge ids
+  std::vector<std::pair<uint32_t, uint32_t>> around;  // (vertex, quad * 4 + position)
+  edges.reserve(quads.size() * 4);
+  around.reserve(quads.size() * 4);
   for (size_t q = 0; q < quads.size(); ++q)
     for (int i = 0; i < 4; ++i) {
       const uint32_t a = quads[q].v[i], b = quads[q].v[(i + 1) % 4];
-      edges[{std::min(a, b), std::max(a, b)}].push_back(static_cast<int>(q));
-      around[a].push_back(static_cast<int>(q));
+      const uint32_t use = static_cast<uint32_t>(q * 4 + i);
+      edges.push_back({std::min(a, b), std::max(a, b), use});
+      around.push_back({a, use});
     }
-  t.vertices = static_cast<int64_t>(around.size());
-  t.edges = static_cast<int64_t>(edges.size());
+  std::sort(edges.begin(), edges.end());
+  std::sort(around.begin(), around.end());
+  // Group boundaries: edge_start[g] .. edge_start[g + 1] is one edge.
+  std::vector<uint32_t> edge_start;
+  for (size_t i = 0; i < edges.size(); ++i)
+    if (i == 0 || edges[i].a != edges[i - 1].a || edges[i].b != edges[i - 1].b) edge_start.push_back(static_cast<uint32_t>(i));
+  edge_start.push_back(static_cast<uint32_t>(edges.size()));
+  int64_t vertex_count = 0;
+  for (size_t i = 0; i < around.size(); ++i) vertex_count += i == 0 || around[i].first != around[i - 1].first;
+  t.vertices = vertex_count;
+  t.edges = static_cast<int64_t>(edge_start.size() - 1);
   t.euler = t.vertices - t.edges + t.faces;
   std::vector<int> parent(quads.size());
   std::iota(parent.begin(), parent.end(), 0);
-  for (const auto& [e, fs] : edges) {
-    if (fs.size() != 2) {
+  for (size_t g = 0; g + 1 < edge_start.size(); ++g) {
+    const uint32_t lo = edge_start[g], hi = edge_start[g + 1];
+    if (hi - lo != 2) {
       t.manifold = false;
-      r.add_violation(object, "object " + std::to_string(object + 1) + ": interface edge (" + std::to_string(e.first) + ", " +
-                                  std::to_string(e.second) + ") has " + std::to_string(fs.size()) + " quads");
+      r.add_violation(object, "object " + std::to_string(object + 1) + ": interface edge (" + std::to_string(edges[lo].a) +
+                                  ", " + std::to_string(edges[lo].b) + ") has " + std::to_string(hi - lo) + " quads");
     }
-    for (size_t i = 1; i < fs.size(); ++i) parent[find(parent, fs[i])] = find(parent, fs[0]);
+    const int first = static_cast<int>(edges[lo].use / 4);
+    for (uint32_t i = lo + 1; i < hi; ++i) parent[find(parent, static_cast<int>(edges[i].use / 4))] = find(parent, first);
   }
+  // The quads using edge (a, b), a < b: a range of `edges`.
+  auto edge_range = [&](uint32_t a, uint32_t b) {
+    const auto lo = std::lower_bound(edges.begin(), edges.end(), EdgeUse{a, b, 0});
+    auto hi = lo;
+    while (hi != edges.end() && hi->a == a && hi->b == b) ++hi;
+    return std::make_pair(lo, hi);
+  };
   // Vertex manifoldness: the quads around a vertex must form one fan (connected through edges at the vertex).
-  for (const auto& [v, fs] : around) {
-    std::map<int, int> local;
-    for (size_t i = 0; i < fs.size(); ++i) local[fs[i]] = static_cast<int>(i);
-    std::vector<int> p(fs.size());
+  std::vector<int> fs, p;
+  for (size_t i = 0; i < around.size();) {
+    const uint32_t v = around[i].first;
+    fs.clear();
+    for (; i < around.size() && around[i].first == v; ++i) fs.push_back(static_cast<int>(around[i].second / 4));
+    // The position of quad g among fs (its last occurrence, as a map assigned in order would keep).
+    auto local = [&](int g) {
+      for (size_t k = fs.size(); k-- > 0;)
+        if (fs[k] == g) return static_cast<int>(k);
+      return 0;
+    };
+    p.resize(fs.size());
     std::iota(p.begin(), p.end(), 0);
     for (int q : fs)
-      for (int i = 0; i < 4; ++i) {
-        const uint32_t a = quads[q].v[i], b = quads[q].v[(i + 1) % 4];
+      for (int k = 0; k < 4; ++k) {
+        const uint32_t a = quads[q].v[k], b = quads[q].v[(k + 1) % 4];
         if (a != v && b != v) continue;
         const uint32_t other = a == v ? b : a;
-        for (int g : edges[{std::min(v, other), std::max(v, other)}]) p[find(p, local[g])] = find(p, local[q]);
+        const auto [lo, hi] = edge_range(std::min(v, other), std::max(v, other));
+        for (auto it = lo; it != hi; ++it) p[find(p, local(static_cast<int>(it->use / 4)))] = find(p, local(q));
       }
     int roots = 0;
-    for (size_t i = 0; i < p.size(); ++i) roots += find(p, static_cast<int>(i)) == static_cast<int>(i);
+    for (size_t k = 0; k < p.size(); ++k) roots += find(p, static_cast<int>(k)) == static_cast<int>(k);
     if (roots != 1) {
       t.manifold = false;
       r.add_violation(object, "object " + std::to_string(object + 1) + ": interface vertex " + std::to_string(v) +
@@ -74,27 +110,20 @@ InvariantReport check_interfaces(const HexMesh& mesh, const std::vector<int>& pa
                                  const std::vector<int64_t>& expected_euler, std::vector<InterfaceTopology>& topology) {
   InvariantReport r{"I-IFACE", "each object's interface is a closed 2-manifold with the input's Euler characteristic", 0, 0, {}};
   const int objects = static_cast<int>(parent_region.size());
-  std::map<std::array<uint32_t, 4>, std::pair<int64_t, int64_t>> owner;  // sorted face -> hexes
-  std::map<std::array<uint32_t, 4>, std::array<uint32_t, 4>> cyclic;
-  for (size_t e = 0; e < mesh.hexes.size(); ++e)
-    for (int f = 0; f < 6; ++f) {
-      std::array<uint32_t, 4> c, k;
-      for (int i = 0; i < 4; ++i) c[i] = mesh.hexes[e][kHexFaces[f][i]];
-      k = c;
-      std::sort(k.begin(), k.end());
-      auto [it, fresh] = owner.emplace(k, std::make_pair(static_cast<int64_t>(e), int64_t(-1)));
-      if (fresh) cyclic[k] = c;
-      else it->second.second = static_cast<int64_t>(e);
-    }
   std::vector<std::vector<Quad>> quads(objects);
-  for (const auto& [k, hexes] : owner) {
-    if (hexes.second < 0) continue;
-    const int a = mesh.region[hexes.first], b = mesh.region[hexes.second];
-    if (a == b) continue;
-    for (int obj = 0; obj < objects; ++obj) {
-      const int inner = obj + 1, outer = parent_region[obj];
-      if ((a == inner && b == outer) || (b == inner && a == outer)) quads[obj].push_back({cyclic[k]});
-    }
+  {
+    // A face seen by two or more hexes joins its first and last hex; the quad keeps its first hex's order.
+    const FaceTable faces(mesh);
+    faces.for_each_group([&](const FaceTable::Group& g) {
+      if (g.size() < 2) return;
+      const FaceTable::Entry& first = faces.entries()[g.begin];
+      const int a = mesh.region[first.hex()], b = mesh.region[faces.entries()[g.end - 1].hex()];
+      if (a == b) return;
+      for (int obj = 0; obj < objects; ++obj) {
+        const int inner = obj + 1, outer = parent_region[obj];
+        if ((a == inner && b == outer) || (b == inner && a == outer)) quads[obj].push_back({FaceTable::cyclic(mesh, first)});
+      }
+    });
   }
   topology.clear();
   for (int obj = 0; obj < objects; ++obj) {

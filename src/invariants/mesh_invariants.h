@@ -12,6 +12,11 @@
 namespace hexref {
 
 InvariantReport check_jacobians(const HexMesh& mesh);             // I-JAC: every corner determinant > 0
+// I-JAC in two steps, so that a measurement may reuse the exact per-hex result: the first corner (VTK order)
+// whose exact orient3d is not positive, -1 when all are, 8 when the hex names a missing vertex. Parallel,
+// written by index: identical for every thread count. check_jacobians = jacobian_report(nonpositive_corners).
+std::vector<int8_t> nonpositive_corners(const HexMesh& mesh);
+InvariantReport jacobian_report(const HexMesh& mesh, const std::vector<int8_t>& bad_corner);
 InvariantReport check_hex_vertices(const HexMesh& mesh);          // I-HEX8: 8 distinct, valid vertex ids
 InvariantReport check_duplicate_vertices(const HexMesh& mesh);    // I-DUP: no two vertices at one position
 InvariantReport check_unreferenced_vertices(const HexMesh& mesh); // I-UNREF: every vertex used by a hex

@@ -91,7 +91,10 @@ TriangleOctree::TriangleOctree(SurfaceMesh mesh, const Box3& domain, int max_dep
 }
 
 bool TriangleOctree::meets(uint32_t t, const Box3& box) const {
-  return boxes_meet(tri_bbox_[t], box) && exact::triangle_meets_box(corner(t, 0), corner(t, 1), corner(t, 2), box);
+  // A triangle lies in its bounding box: when that box is inside the closed box they meet (exact
+  // comparisons), which settles most build tests without the separating-axis predicate.
+  return boxes_meet(tri_bbox_[t], box) &&
+         (box_contains(box, tri_bbox_[t]) || exact::triangle_meets_box(corner(t, 0), corner(t, 1), corner(t, 2), box));
 }
 
 double TriangleOctree::scale_for(const Vec3& p) const { return std::max(scale_, max_abs(p)); }

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <map>
 
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
+#include "invariants/face_table.h"
 #include "octree/surface_index.h"
 #include "octree/triangle_octree.h"
 #include "quality/hex_volume.h"
@@ -28,41 +31,62 @@ class Stopwatch {
   std::chrono::steady_clock::time_point start_;
 };
 
-// The interface quads of all objects, as triangles, to measure the distance from the input to the mesh.
+// The interface quads of all objects, as triangles, to measure the distance from the input to the mesh: each
+// later hex of a face whose region differs from the face's first hex adds its quad, in hex-face order, with
+// the later hex's vertex order. Only the vertices used are kept (in id order): the octree reads coordinates only.
 SurfaceMesh interface_triangles(const HexMesh& mesh) {
+  std::vector<uint32_t> slots;  // hex * 6 + face
+  {
+    const FaceTable faces(mesh);
+    faces.for_each_group([&](const FaceTable::Group& g) {
+      const int first_region = mesh.region[faces.entries()[g.begin].hex()];
+      for (uint32_t i = g.begin + 1; i < g.end; ++i)
+        if (mesh.region[faces.entries()[i].hex()] != first_region) slots.push_back(faces.entries()[i].slot);
+    });
+  }
+  std::sort(slots.begin(), slots.end());
+  std::vector<uint32_t> id(mesh.vertices.size(), UINT32_MAX);
+  for (uint32_t slot : slots)
+    for (int i = 0; i < 4; ++i) id[mesh.hexes[slot / 6][kHexFaces[slot % 6][i]]] = 0;
   SurfaceMesh s;
-  s.vertices = mesh.vertices;
-  std::map<std::array<uint32_t, 4>, std::pair<int64_t, std::array<uint32_t, 4>>> faces;
-  for (size_t e = 0; e < mesh.hexes.size(); ++e)
-    for (int f = 0; f < 6; ++f) {
-      std::array<uint32_t, 4> c, k;
-      for (int i = 0; i < 4; ++i) c[i] = mesh.hexes[e][kHexFaces[f][i]];
-      k = c;
-      std::sort(k.begin(), k.end());
-      auto [it, fresh] = faces.emplace(k, std::make_pair(static_cast<int64_t>(e), c));
-      if (!fresh && mesh.region[it->second.first] != mesh.region[e]) {
-        s.triangles.push_back({c[0], c[1], c[2]});
-        s.triangles.push_back({c[0], c[2], c[3]});
-      }
+  for (size_t v = 0; v < id.size(); ++v)
+    if (id[v] == 0) {
+      id[v] = static_cast<uint32_t>(s.vertices.size());
+      s.vertices.push_back(mesh.vertices[v]);
     }
+  s.triangles.reserve(slots.size() * 2);
+  for (uint32_t slot : slots) {
+    std::array<uint32_t, 4> c;
+    for (int i = 0; i < 4; ++i) c[i] = id[mesh.hexes[slot / 6][kHexFaces[slot % 6][i]]];
+    s.triangles.push_back({c[0], c[1], c[2]});
+    s.triangles.push_back({c[0], c[2], c[3]});
+  }
   return s;
+}
+
+// max over i in [0, n) of f(i), in parallel; max is order-independent, so the result is deterministic.
+template <class F>
+double parallel_max(size_t n, double init, F f) {
+  return tbb::parallel_reduce(
+      tbb::blocked_range<size_t>(0, n, 256), init,
+      [&](const tbb::blocked_range<size_t>& r, double m) {
+        for (size_t i = r.begin(); i != r.end(); ++i) m = std::max(m, f(i));
+        return m;
+      },
+      [](double a, double b) { return std::max(a, b); });
 }
 
 void measure_accuracy(const PipelineInput& input, const SurfaceIndex& surfaces, MeshResult& result) {
   const SurfaceMesh iface = interface_triangles(result.mesh);
-  std::vector<bool> on_interface(result.mesh.vertices.size(), false);
-  for (const Tri& t : iface.triangles)
-    for (uint32_t v : t) on_interface[v] = true;
-  for (size_t v = 0; v < on_interface.size(); ++v)
-    if (on_interface[v])
-      result.max_distance_mesh_to_surface = std::max(result.max_distance_mesh_to_surface,
-                                                     surfaces.distance(result.mesh.vertices[v]));
+  // The interface mesh holds exactly the interface vertices.
+  result.max_distance_mesh_to_surface = parallel_max(iface.vertices.size(), result.max_distance_mesh_to_surface,
+                                                     [&](size_t v) { return surfaces.distance(iface.vertices[v]); });
   if (iface.triangles.empty()) return;
   const TriangleOctree tree(iface, result.domain, 12);
   for (const SurfaceObject& o : input.objects)
-    for (const Vec3& p : o.mesh.vertices)
-      result.max_distance_surface_to_mesh =
-          std::max(result.max_distance_surface_to_mesh, std::sqrt(tree.nearest(p).squared_distance));
+    result.max_distance_surface_to_mesh =
+        parallel_max(o.mesh.vertices.size(), result.max_distance_surface_to_mesh,
+                     [&](size_t i) { return std::sqrt(tree.nearest(o.mesh.vertices[i]).squared_distance); });
 }
 
 void measure_volumes(const PipelineInput& input, MeshResult& result) {
@@ -74,8 +98,13 @@ void measure_volumes(const PipelineInput& input, MeshResult& result) {
     result.region_volumes[r].exact = r == 0 ? s.x * s.y * s.z : input.volume[r - 1];
   }
   for (int k = 0; k < objects; ++k) result.region_volumes[result.parent_region[k]].exact -= input.volume[k];
-  for (size_t e = 0; e < result.mesh.hexes.size(); ++e)
-    result.region_volumes[result.mesh.region[e]].mesh += hex_volume(result.mesh.vertices, result.mesh.hexes[e]);
+  // Volumes in parallel, summed in hex order (the floating sum must not depend on the thread count).
+  const HexMesh& m = result.mesh;
+  std::vector<double> volume(m.hexes.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, m.hexes.size(), 2048), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t e = r.begin(); e != r.end(); ++e) volume[e] = hex_volume(m.vertices, m.hexes[e]);
+  });
+  for (size_t e = 0; e < m.hexes.size(); ++e) result.region_volumes[m.region[e]].mesh += volume[e];
 }
 
 }  // namespace
@@ -138,7 +167,8 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
   say("invariants");
   const HexMesh& m = result.mesh;
   result.invariants.push_back(check_hex_vertices(m));
-  result.invariants.push_back(check_jacobians(m));
+  const std::vector<int8_t> bad_corner = nonpositive_corners(m);  // exact, once; reused by the quality summary
+  result.invariants.push_back(jacobian_report(m, bad_corner));
   result.invariants.push_back(check_regions(m, surfaces.objects()));
   result.invariants.push_back(check_volume(m, input.domain, 1e-9));
   result.invariants.push_back(check_hanging_nodes(m, 1e-12));
@@ -151,7 +181,7 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
   clock.lap("invariants");
 
   say("measurements");
-  const JacobianSummary q = summarize_jacobians(m);
+  const JacobianSummary q = summarize_jacobians(m, bad_corner);
   result.inverted = q.inverted;
   result.min_scaled_jacobian = q.min_scaled_jacobian;
   measure_volumes(input, result);

@@ -1,5 +1,7 @@
 #include "quality/jacobian.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -20,25 +22,48 @@ double scaled_jacobian(const HexMesh& mesh, size_t e) {
   return best;
 }
 
-JacobianSummary summarize_jacobians(const HexMesh& mesh) {
-  JacobianSummary s;
-  double sum = 0;
-  for (size_t e = 0; e < mesh.hexes.size(); ++e) {
-    const double q = scaled_jacobian(mesh, e);
-    s.min_scaled_jacobian = std::min(s.min_scaled_jacobian, q);
-    sum += q;
-    const Hex& h = mesh.hexes[e];
-    for (int c = 0; c < 8; ++c) {
-      const auto& n = kCornerNeighbours[c];
-      if (exact::orient3d(mesh.vertices[h[c]], mesh.vertices[h[n[0]]], mesh.vertices[h[n[1]]], mesh.vertices[h[n[2]]]) !=
-          Sign::Positive) {
-        ++s.inverted;
-        break;
-      }
-    }
+namespace {
+bool any_nonpositive_corner(const HexMesh& mesh, size_t e) {
+  const Hex& h = mesh.hexes[e];
+  for (int c = 0; c < 8; ++c) {
+    const auto& n = kCornerNeighbours[c];
+    if (exact::orient3d(mesh.vertices[h[c]], mesh.vertices[h[n[0]]], mesh.vertices[h[n[1]]], mesh.vertices[h[n[2]]]) !=
+        Sign::Positive)
+      return true;
   }
-  if (!mesh.hexes.empty()) s.mean_scaled_jacobian = sum / mesh.hexes.size();
+  return false;
+}
+
+// inverted(e) decides whether hex e counts as inverted; evaluated in parallel with the scaled Jacobian.
+template <class Inverted>
+JacobianSummary summarize(const HexMesh& mesh, Inverted inverted) {
+  JacobianSummary s;
+  const size_t n = mesh.hexes.size();
+  std::vector<double> q(n);
+  std::vector<uint8_t> bad(n);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 2048), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t e = r.begin(); e != r.end(); ++e) {
+      q[e] = scaled_jacobian(mesh, e);
+      bad[e] = inverted(e);
+    }
+  });
+  double sum = 0;  // in hex order, as the serial loop summed
+  for (size_t e = 0; e < n; ++e) {
+    s.min_scaled_jacobian = std::min(s.min_scaled_jacobian, q[e]);
+    sum += q[e];
+    s.inverted += bad[e];
+  }
+  if (n) s.mean_scaled_jacobian = sum / n;
   return s;
+}
+}  // namespace
+
+JacobianSummary summarize_jacobians(const HexMesh& mesh) {
+  return summarize(mesh, [&](size_t e) { return any_nonpositive_corner(mesh, e); });
+}
+
+JacobianSummary summarize_jacobians(const HexMesh& mesh, const std::vector<int8_t>& bad_corner) {
+  return summarize(mesh, [&](size_t e) { return bad_corner[e] >= 0 && bad_corner[e] < 8; });
 }
 
 }  // namespace hexref

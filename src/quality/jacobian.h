@@ -4,6 +4,8 @@
 // with a zero-length edge gets -1 (degenerate is never reported as good).
 // Arithmetic: floating point (a measurement); inversion counts use exact orient3d.
 #pragma once
+#include <vector>
+
 #include "core/hex_mesh.h"
 
 namespace hexref {
@@ -15,6 +17,10 @@ struct JacobianSummary {
   double min_scaled_jacobian = 1;
   double mean_scaled_jacobian = 0;
 };
+// Scaled Jacobians in parallel, written by index, then summed in hex order: identical for every thread count.
 JacobianSummary summarize_jacobians(const HexMesh& mesh);
+// The same, counting as inverted the hexes with bad_corner[e] in [0, 8): the exact per-hex result of I-JAC
+// (nonpositive_corners, invariants/mesh_invariants.h), so the exact orient3d runs once per corner.
+JacobianSummary summarize_jacobians(const HexMesh& mesh, const std::vector<int8_t>& bad_corner);
 
 }  // namespace hexref

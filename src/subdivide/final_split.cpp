@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "core/error.h"
+#include "core/flat_map.h"
 #include "exact/predicates.h"
 #include "subdivide/boundary_cell.h"
 #include "subdivide/centre_search.h"
@@ -15,13 +16,30 @@ namespace hexref {
 
 namespace {
 
-struct PairHash {
-  size_t operator()(const std::pair<uint64_t, uint64_t>& p) const { return p.first * 0x9E3779B97F4A7C15ull ^ p.second; }
-};
+using Key2 = std::pair<uint64_t, uint64_t>;
+constexpr uint64_t kNoKey = ~uint64_t(0);  // lattice keys use 63 bits and vertex ids are < 2^32 - 1: never a key
 struct VectorHash {
   size_t operator()(const std::vector<uint32_t>& v) const {
     size_t h = v.size();
     for (uint32_t x : v) h = h * 0x100000001B3ull ^ x;
+    return h;
+  }
+};
+
+// A derived face's sorted vertex ids, inline (faces of cut pieces have few vertices).
+struct SmallFace {
+  static constexpr size_t kMax = 10;
+  std::array<uint32_t, kMax> ids;
+  uint32_t n;
+  bool operator==(const SmallFace& o) const {
+    if (n != o.n) return false;
+    return n > kMax || std::equal(ids.begin(), ids.begin() + n, o.ids.begin());  // n > kMax: the empty mark
+  }
+};
+struct SmallFaceHash {
+  size_t operator()(const SmallFace& f) const {
+    uint64_t h = f.n;
+    for (uint32_t i = 0; i < f.n && i < SmallFace::kMax; ++i) h = mix64(h ^ f.ids[i]);
     return h;
   }
 };
@@ -38,25 +56,28 @@ class MeshAssembler {
  public:
   MeshAssembler(const CellTree& tree, const SurfaceIndex& surfaces, const CornerField& corners,
                 const FinalSplitOptions& options, FinalSplitStats& stats)
-      : tree_(tree), lattice_(tree.lattice()), surfaces_(surfaces), corners_(corners), options_(options), stats_(stats) {}
+      : tree_(tree), lattice_(tree.lattice()), surfaces_(surfaces), corners_(corners), options_(options), stats_(stats) {
+    lattice_ids_.reserve(corners.data.size() * 4);  // about 4 plain-split points per classified corner
+  }
 
   HexMesh run() {
     decide_ambiguous_faces();
     for (int32_t leaf : tree_.leaves()) split_leaf(tree_.cells()[leaf]);
+    if (plain_case_cells_) stats_.cases["0"] += plain_case_cells_;
     find_hanging_nodes();
     return std::move(mesh_);
   }
 
  private:
   uint32_t lattice_vertex(LatticeIndex p) {
-    auto [it, fresh] = lattice_ids_.emplace(Lattice::key(p), 0);
-    if (fresh) it->second = add_vertex(lattice_.point(p));
-    return it->second;
+    auto [id, fresh] = lattice_ids_.try_emplace(Lattice::key(p), 0);
+    if (fresh) *id = add_vertex(lattice_.point(p));
+    return *id;
   }
   bool has_lattice_vertex(LatticeIndex p, uint32_t& id) const {
-    auto it = lattice_ids_.find(Lattice::key(p));
-    if (it == lattice_ids_.end()) return false;
-    id = it->second;
+    const uint32_t* found = lattice_ids_.find(Lattice::key(p));
+    if (!found) return false;
+    id = *found;
     return true;
   }
   uint32_t add_vertex(const Vec3& p) {
@@ -79,7 +100,7 @@ class MeshAssembler {
     const bool one_region = std::all_of(region.begin(), region.end(), [&](int r) { return r == region[0]; });
     if (one_region) {
       if (cell.boundary && cell.level == tree_.leaf_level()) ++stats_.hidden_boundary_cells;
-      ++stats_.cases["0"];
+      ++plain_case_cells_;  // added to stats_.cases["0"] at the end (one map update, not one per cell)
       plain_split(cell, region[0]);
       return;
     }
@@ -88,8 +109,9 @@ class MeshAssembler {
 
   // The region of a leaf corner: its exact region, unless snapped across the surface (see snap_corner).
   int region_at(LatticeIndex p) const {
-    auto it = snapped_.find(Lattice::key(p));
-    return it == snapped_.end() ? corners_.at(p).region : it->second;
+    if (snapped_.size() == 0) return corners_.at(p).region;
+    const int32_t* s = snapped_.find(Lattice::key(p));
+    return s ? *s : corners_.at(p).region;
   }
 
   // A BOUNDARY corner (within the band of the surface) may lie on either side (S38: B vertices can carry either
@@ -120,7 +142,7 @@ class MeshAssembler {
   }
 
   // A cube face of a leaf, keyed by its smallest lattice corner and its normal axis (shared by both cells).
-  static std::pair<uint64_t, uint64_t> face_key(const std::array<LatticeIndex, 8>& corner, int f) {
+  static Key2 face_key(const std::array<LatticeIndex, 8>& corner, int f) {
     uint64_t lo = ~uint64_t(0);
     for (int i = 0; i < 4; ++i) lo = std::min(lo, Lattice::key(corner[kHexFaces[f][i]]));
     return {lo, uint64_t(f / 2 == 0 ? 2 : (f == 3 || f == 5 ? 0 : 1))};
@@ -162,7 +184,22 @@ class MeshAssembler {
     stats_.bridge_flips = 0;
     stats_.bridges_kept = 0;
     std::vector<CutCellInfo> cells;
-    std::unordered_map<std::pair<uint64_t, uint64_t>, std::vector<std::pair<int, int>>, PairHash> users;
+    // The (cell, face) users of each face key in insertion order: a list threaded through `uses`.
+    struct Use {
+      int cell, face;
+      uint32_t next;
+    };
+    std::vector<Use> uses;
+    FlatMap<Key2, std::pair<uint32_t, uint32_t>, HashPair64> users({kNoKey, kNoKey});  // key -> (first, last) use
+    auto add_user = [&](const Key2& key, int cell, int face) {
+      const uint32_t u = static_cast<uint32_t>(uses.size());
+      uses.push_back({cell, face, UINT32_MAX});
+      auto [list, fresh] = users.try_emplace(key, {u, u});
+      if (!fresh) {
+        uses[list->second].next = u;
+        list->second = u;
+      }
+    };
     for (int32_t leaf : tree_.leaves()) {
       CutCellInfo info;
       if (!cut_cell_info(tree_.cells()[leaf], info)) continue;
@@ -170,16 +207,16 @@ class MeshAssembler {
       for (int f = 0; f < 6; ++f) {
         if (d[f] < 0) continue;
         const auto key = face_key(info.corner, f);
-        face_decision_.emplace(key, d[f]);
-        users[key].push_back({static_cast<int>(cells.size()), f});
+        face_decision_.try_emplace(key, d[f]);
+        add_user(key, static_cast<int>(cells.size()), f);
       }
       cells.push_back(info);
     }
     auto decisions_of = [&](const CutCellInfo& c) {
       std::array<int8_t, 6> d;
       for (int f = 0; f < 6; ++f) {
-        auto it = face_decision_.find(face_key(c.corner, f));
-        d[f] = it == face_decision_.end() ? int8_t(-1) : it->second;
+        const int8_t* found = face_decision_.find(face_key(c.corner, f));
+        d[f] = found ? *found : int8_t(-1);
       }
       return d;
     };
@@ -192,7 +229,8 @@ class MeshAssembler {
           const auto key = face_key(cells[i].corner, f);
           const int8_t flipped = d[f] == 1 ? 0 : 1;
           bool allowed = true;
-          for (const auto& [j, g] : users[key]) {
+          for (uint32_t u = users.find(key)->first; u != UINT32_MAX; u = uses[u].next) {
+            const int j = uses[u].cell, g = uses[u].face;
             if (j == static_cast<int>(i)) continue;
             std::array<int8_t, 6> e = decisions_of(cells[j]);
             e[g] = flipped;
@@ -234,6 +272,8 @@ class MeshAssembler {
   void plain_split(const Cell& cell, int region) {
     const uint32_t h = tree_.size_of(cell) / 2;
     ++stats_.plain_cells;
+    std::array<uint32_t, 27> point;
+    point.fill(UINT32_MAX);
     for (int octant = 0; octant < 8; ++octant) {
       const LatticeIndex o{cell.origin.i + (octant & 1) * h, cell.origin.j + ((octant >> 1) & 1) * h,
                            cell.origin.k + ((octant >> 2) & 1) * h};
@@ -241,7 +281,11 @@ class MeshAssembler {
       for (int c = 0; c < 8; ++c) {
         static constexpr int off[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
                                           {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
-        hex[c] = lattice_vertex({o.i + off[c][0] * h, o.j + off[c][1] * h, o.k + off[c][2] * h});
+        // The 27 points of the split, each looked up once; the first use still decides the creation order.
+        const int a = (octant & 1) + off[c][0], b = ((octant >> 1) & 1) + off[c][1], d = ((octant >> 2) & 1) + off[c][2];
+        uint32_t& id = point[(d * 3 + b) * 3 + a];
+        if (id == UINT32_MAX) id = lattice_vertex({cell.origin.i + a * h, cell.origin.j + b * h, cell.origin.k + d * h});
+        hex[c] = id;
       }
       lattice_boxes_.push_back({o, h});
       add_hex(hex, region, cell.level + 1);
@@ -271,30 +315,40 @@ class MeshAssembler {
   uint32_t cut_point(int object, LatticeIndex a, LatticeIndex b, double da, double db) {
     uint64_t ka = Lattice::key(a), kb = Lattice::key(b);
     if (ka > kb) { std::swap(ka, kb); std::swap(a, b); std::swap(da, db); }
-    auto [it, fresh] = edge_ids_.emplace(std::make_pair(ka, kb), 0);
-    if (!fresh) return it->second;
+    auto [id, fresh] = edge_ids_.try_emplace({ka, kb}, 0);
+    if (!fresh) return *id;
     const Vec3 pa = lattice_.point(a), pb = lattice_.point(b);
     const std::vector<double> t = surfaces_.crossings(object, pa, pb);
     double s = t.empty() ? da / (da + db) : t[t.size() / 2];
     if (!(s == s)) s = 0.5;
     s = std::clamp(s, options_.cut_clamp, 1 - options_.cut_clamp);
-    it->second = add_vertex(pa + s * (pb - pa));
-    return it->second;
+    const uint32_t v = add_vertex(pa + s * (pb - pa));
+    *edge_ids_.find({ka, kb}) = v;  // (crossings() does not touch the map; re-find for clarity)
+    return v;
   }
 
   uint32_t derived_edge_point(uint32_t a, uint32_t b) {
     if (a > b) std::swap(a, b);
-    auto [it, fresh] = derived_edges_.emplace(std::make_pair(uint64_t(a), uint64_t(b)), 0);
-    if (fresh) it->second = add_vertex(0.5 * (mesh_.vertices[a] + mesh_.vertices[b]));
-    return it->second;
+    auto [id, fresh] = derived_edges_.try_emplace((uint64_t(a) << 32) | b, 0);
+    if (fresh) *id = add_vertex(0.5 * (mesh_.vertices[a] + mesh_.vertices[b]));
+    return *id;
   }
 
   uint32_t derived_face_point(const std::vector<uint32_t>& face) {
-    std::vector<uint32_t> key = face;
-    std::sort(key.begin(), key.end());
-    auto [it, fresh] = derived_faces_.emplace(std::move(key), 0);
-    if (fresh) it->second = add_vertex(average(face));
-    return it->second;
+    if (face.size() > SmallFace::kMax) {  // never seen in practice; kept general
+      std::vector<uint32_t> key = face;
+      std::sort(key.begin(), key.end());
+      auto [it, fresh] = derived_faces_large_.emplace(std::move(key), 0);
+      if (fresh) it->second = add_vertex(average(face));
+      return it->second;
+    }
+    SmallFace key{};
+    key.n = static_cast<uint32_t>(face.size());
+    std::copy(face.begin(), face.end(), key.ids.begin());
+    std::sort(key.ids.begin(), key.ids.begin() + key.n);
+    auto [id, fresh] = derived_faces_.try_emplace(key, 0);
+    if (fresh) *id = add_vertex(average(face));
+    return *id;
   }
 
   Vec3 average(const std::vector<uint32_t>& ids) const {
@@ -314,8 +368,8 @@ class MeshAssembler {
     }
     std::array<int8_t, 6> joined;
     for (int f = 0; f < 6; ++f) {
-      auto it = face_decision_.find(face_key(corner, f));
-      joined[f] = it == face_decision_.end() ? int8_t(-1) : it->second;
+      const int8_t* found = face_decision_.find(face_key(corner, f));
+      joined[f] = found ? *found : int8_t(-1);
     }
     const CellCut cut = cut_boundary_cell(inside, value, joined);
     const Mc33Case mc = classify_mc33(inside, value, cut);
@@ -386,7 +440,7 @@ class MeshAssembler {
   // With the 2:1 rule, a vertex in the middle of an edge or face of a lattice element is a hanging node
   // whose constraint is that edge's midpoint or that face's bilinear centre.
   void find_hanging_nodes() {
-    std::map<uint32_t, HangingNode> found;
+    std::vector<HangingNode> found;  // then sorted by vertex, keeping the first found per vertex
     for (const auto& [o, h] : lattice_boxes_) {
       if (h < 2) continue;
       const uint32_t m = h / 2;
@@ -403,16 +457,18 @@ class MeshAssembler {
           const std::array<LatticeIndex, 4> fc = {at(0, 0), at(h, 0), at(h, h), at(0, h)};
           uint32_t id;
           if (has_lattice_vertex(at(m, m), id))
-            found.emplace(id, HangingNode{id, 4, {lattice_vertex(fc[0]), lattice_vertex(fc[1]), lattice_vertex(fc[2]),
+            found.push_back(HangingNode{id, 4, {lattice_vertex(fc[0]), lattice_vertex(fc[1]), lattice_vertex(fc[2]),
                                                   lattice_vertex(fc[3])}});
           for (int e = 0; e < 4; ++e) {
             const LatticeIndex a = fc[e], b = fc[(e + 1) % 4];
             if (has_lattice_vertex({(a.i + b.i) / 2, (a.j + b.j) / 2, (a.k + b.k) / 2}, id))
-              found.emplace(id, HangingNode{id, 2, {lattice_vertex(a), lattice_vertex(b), 0, 0}});
+              found.push_back(HangingNode{id, 2, {lattice_vertex(a), lattice_vertex(b), 0, 0}});
           }
         }
     }
-    for (auto& [id, node] : found) mesh_.hanging.push_back(node);
+    std::stable_sort(found.begin(), found.end(), [](const HangingNode& a, const HangingNode& b) { return a.vertex < b.vertex; });
+    for (size_t i = 0; i < found.size(); ++i)
+      if (i == 0 || found[i].vertex != found[i - 1].vertex) mesh_.hanging.push_back(found[i]);
   }
 
   const CellTree& tree_;
@@ -422,13 +478,16 @@ class MeshAssembler {
   const FinalSplitOptions& options_;
   FinalSplitStats& stats_;
   HexMesh mesh_;
-  std::unordered_map<uint64_t, uint32_t> lattice_ids_;
-  std::unordered_map<std::pair<uint64_t, uint64_t>, uint32_t, PairHash> edge_ids_;
-  std::unordered_map<std::pair<uint64_t, uint64_t>, uint32_t, PairHash> derived_edges_;
-  std::unordered_map<std::vector<uint32_t>, uint32_t, VectorHash> derived_faces_;
+  // Creation order of ids is fixed by the call order; the maps only find what was created.
+  FlatMap<uint64_t, uint32_t, Hash64> lattice_ids_{kNoKey};
+  FlatMap<Key2, uint32_t, HashPair64> edge_ids_{{kNoKey, kNoKey}};
+  FlatMap<uint64_t, uint32_t, Hash64> derived_edges_{kNoKey};  // (a << 32) | b, a <= b
+  FlatMap<SmallFace, uint32_t, SmallFaceHash> derived_faces_{SmallFace{{}, UINT32_MAX}};
+  std::unordered_map<std::vector<uint32_t>, uint32_t, VectorHash> derived_faces_large_;
   std::vector<std::pair<LatticeIndex, uint32_t>> lattice_boxes_;
-  std::unordered_map<std::pair<uint64_t, uint64_t>, int8_t, PairHash> face_decision_;
-  std::unordered_map<uint64_t, int32_t> snapped_;  // lattice key -> region after snapping
+  FlatMap<Key2, int8_t, HashPair64> face_decision_{{kNoKey, kNoKey}};
+  FlatMap<uint64_t, int32_t, Hash64> snapped_{kNoKey};  // lattice key -> region after snapping
+  int64_t plain_case_cells_ = 0;
 };
 
 }  // namespace

@@ -1,23 +1,35 @@
 #include "subdivide/midpoint_subdivision.h"
 
-#include <map>
+#include <vector>
 
 #include "core/error.h"
 
 namespace hexref {
 
 void midpoint_subdivide(const PolyhedronFaces& poly, const DerivedPoints& points, std::vector<Hex>& out) {
-  // Directed edge (u -> w) -> the face that traverses it.
-  std::map<std::pair<uint32_t, uint32_t>, size_t> face_of_edge;
-  std::map<uint32_t, std::pair<size_t, size_t>> first_use;  // vertex -> (face, position) of its first appearance
-  std::vector<uint32_t> order;
+  // Directed edge (u -> w) -> the face that traverses it, and each vertex's first appearance; pieces have a
+  // few dozen edges, so flat lists with linear search beat maps (no allocation per entry).
+  struct DirectedEdge {
+    uint32_t u, w;
+    size_t face;
+  };
+  struct FirstUse {
+    uint32_t v;
+    size_t face, position;
+  };
+  std::vector<DirectedEdge> face_of_edge;
+  std::vector<FirstUse> first_use;  // in order of first appearance
   for (size_t f = 0; f < poly.faces.size(); ++f) {
     const auto& face = poly.faces[f];
     for (size_t i = 0; i < face.size(); ++i) {
       const uint32_t u = face[i], w = face[(i + 1) % face.size()];
-      if (!face_of_edge.emplace(std::make_pair(u, w), f).second)
-        throw Error(ErrorKind::InvariantViolated, "midpoint subdivision: edge used twice in one direction");
-      if (first_use.emplace(u, std::make_pair(f, i)).second) order.push_back(u);
+      for (const DirectedEdge& e : face_of_edge)
+        if (e.u == u && e.w == w)
+          throw Error(ErrorKind::InvariantViolated, "midpoint subdivision: edge used twice in one direction");
+      face_of_edge.push_back({u, w, f});
+      bool seen = false;
+      for (const FirstUse& x : first_use) seen |= x.v == u;
+      if (!seen) first_use.push_back({u, f, i});
     }
   }
   auto successor = [&](size_t f, uint32_t v) {
@@ -27,13 +39,13 @@ void midpoint_subdivide(const PolyhedronFaces& poly, const DerivedPoints& points
     throw Error(ErrorKind::InvariantViolated, "midpoint subdivision: vertex not on its face");
   };
   auto twin_face = [&](uint32_t u, uint32_t w) {
-    auto it = face_of_edge.find({u, w});
-    if (it == face_of_edge.end())
-      throw Error(ErrorKind::InvariantViolated, "midpoint subdivision: open polyhedron");
-    return it->second;
+    for (const DirectedEdge& e : face_of_edge)
+      if (e.u == u && e.w == w) return e.face;
+    throw Error(ErrorKind::InvariantViolated, "midpoint subdivision: open polyhedron");
   };
-  for (uint32_t v : order) {
-    const auto [f_ab, pos] = first_use[v];
+  for (const FirstUse& first : first_use) {
+    const uint32_t v = first.v;
+    const size_t f_ab = first.face, pos = first.position;
     const auto& face = poly.faces[f_ab];
     const uint32_t w = face[(pos + face.size() - 1) % face.size()];  // edge a = (v, w)
     const uint32_t u = face[(pos + 1) % face.size()];                // edge b = (v, u)

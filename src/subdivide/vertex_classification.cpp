@@ -21,14 +21,14 @@ CornerField classify_leaf_corners(const CellTree& tree, const SurfaceIndex& surf
   for (size_t i = 0; i < keys.size(); ++i) {
     const uint64_t k = keys[i];
     field.points[i] = {uint32_t(k >> 42), uint32_t((k >> 21) & 0x1fffff), uint32_t(k & 0x1fffff)};
-    field.index.emplace(k, static_cast<uint32_t>(i));
+    field.index.try_emplace(k, static_cast<uint32_t>(i));
   }
   // Distances feed only the face decider and the snapping of cells at the leaf level: measure them there
   // only (the nearest-triangle search is slow far from the surface).
   std::vector<uint8_t> needs_distance(keys.size(), 0);
   for (int32_t leaf : tree.leaves())
     if (tree.cells()[leaf].level == tree.leaf_level())
-      for (int c = 0; c < 8; ++c) needs_distance[field.index.at(Lattice::key(tree.corner(tree.cells()[leaf], c)))] = 1;
+      for (int c = 0; c < 8; ++c) needs_distance[*field.index.find(Lattice::key(tree.corner(tree.cells()[leaf], c)))] = 1;
   const Lattice& lattice = tree.lattice();
   tbb::parallel_for(tbb::blocked_range<size_t>(0, keys.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t i = r.begin(); i != r.end(); ++i) {

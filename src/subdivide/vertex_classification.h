@@ -7,9 +7,10 @@
 // deterministic for any thread count.
 #pragma once
 #include <cstdint>
-#include <unordered_map>
+#include <stdexcept>
 #include <vector>
 
+#include "core/flat_map.h"
 #include "octree/surface_index.h"
 #include "subdivide/cell_tree.h"
 
@@ -22,10 +23,14 @@ struct CornerData {
 };
 
 struct CornerField {
-  std::unordered_map<uint64_t, uint32_t> index;  // lattice key -> position in `data`
+  FlatMap<uint64_t, uint32_t, Hash64> index{~uint64_t(0)};  // lattice key -> position in `data`
   std::vector<LatticeIndex> points;               // sorted by key
   std::vector<CornerData> data;
-  const CornerData& at(LatticeIndex p) const { return data[index.at(Lattice::key(p))]; }
+  const CornerData& at(LatticeIndex p) const {
+    const uint32_t* i = index.find(Lattice::key(p));
+    if (!i) throw std::out_of_range("CornerField: not a classified corner");
+    return data[*i];
+  }
 };
 
 struct ClassificationStats {

@@ -1,0 +1,85 @@
+#include "invariants/face_table.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+
+#include "core/error.h"
+
+namespace hexref {
+
+namespace {
+FaceTable::Key sorted_face(const Hex& h, int f) {
+  FaceTable::Key k;
+  for (int i = 0; i < 4; ++i) k[i] = h[kHexFaces[f][i]];
+  std::sort(k.begin(), k.end());
+  return k;
+}
+bool rest_less(const FaceTable::Entry& a, const FaceTable::Entry& b) {
+  if (a.rest[0] != b.rest[0]) return a.rest[0] < b.rest[0];
+  if (a.rest[1] != b.rest[1]) return a.rest[1] < b.rest[1];
+  if (a.rest[2] != b.rest[2]) return a.rest[2] < b.rest[2];
+  return a.slot < b.slot;
+}
+}  // namespace
+
+FaceTable::FaceTable(const HexMesh& mesh) {
+  const size_t faces = mesh.hexes.size() * 6;
+  if (faces > UINT32_MAX) throw Error(ErrorKind::ResourceLimit, "face table: more than 2^32 hex faces");
+  uint32_t max_id = 0;
+  for (const Hex& h : mesh.hexes)
+    for (uint32_t v : h) max_id = std::max(max_id, v);
+  // Minimum ids per face, to bucket; sparse ids get a dense rank (order-preserving) instead of id buckets.
+  size_t buckets = mesh.hexes.empty() ? 0 : size_t(max_id) + 1;
+  if (buckets > 4 * (faces + mesh.vertices.size()) + 1024) {
+    ids_.reserve(faces);
+    for (const Hex& h : mesh.hexes)
+      for (int f = 0; f < 6; ++f) ids_.push_back(sorted_face(h, f)[0]);
+    std::sort(ids_.begin(), ids_.end());
+    ids_.erase(std::unique(ids_.begin(), ids_.end()), ids_.end());
+    ids_.shrink_to_fit();
+    buckets = ids_.size();
+  }
+  offsets_.assign(buckets + 1, 0);
+  for (const Hex& h : mesh.hexes)
+    for (int f = 0; f < 6; ++f) ++offsets_[bucket_of(sorted_face(h, f)[0]) + 1];
+  for (size_t b = 0; b < buckets; ++b) offsets_[b + 1] += offsets_[b];
+  entries_.resize(faces);
+  {
+    std::vector<uint32_t> fill(offsets_.begin(), offsets_.end() - 1);
+    for (size_t e = 0; e < mesh.hexes.size(); ++e)
+      for (int f = 0; f < 6; ++f) {
+        const Key k = sorted_face(mesh.hexes[e], f);
+        entries_[fill[bucket_of(k[0])]++] = Entry{{k[1], k[2], k[3]}, static_cast<uint32_t>(e * 6 + f)};
+      }
+  }
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, buckets, 4096), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t b = r.begin(); b != r.end(); ++b)
+      std::sort(entries_.begin() + offsets_[b], entries_.begin() + offsets_[b + 1], rest_less);
+  });
+}
+
+size_t FaceTable::bucket_of(uint32_t v) const {
+  if (ids_.empty()) return v < offsets_.size() - 1 ? v : offsets_.size() - 1;
+  const auto it = std::lower_bound(ids_.begin(), ids_.end(), v);
+  return it != ids_.end() && *it == v ? size_t(it - ids_.begin()) : offsets_.size() - 1;
+}
+
+FaceTable::Group FaceTable::find(const Key& key) const {
+  if (offsets_.empty()) return {key[0], 0, 0};
+  const size_t b = bucket_of(key[0]);
+  if (b == offsets_.size() - 1) return {key[0], 0, 0};
+  const Entry probe{{key[1], key[2], key[3]}, 0};
+  const auto lo = std::lower_bound(entries_.begin() + offsets_[b], entries_.begin() + offsets_[b + 1], probe, rest_less);
+  auto hi = lo;
+  while (hi != entries_.begin() + offsets_[b + 1] && same_rest(*hi, probe)) ++hi;
+  return {key[0], static_cast<uint32_t>(lo - entries_.begin()), static_cast<uint32_t>(hi - entries_.begin())};
+}
+
+std::array<uint32_t, 4> FaceTable::cyclic(const HexMesh& mesh, const Entry& e) {
+  const Hex& h = mesh.hexes[e.hex()];
+  const int f = e.face();
+  return {h[kHexFaces[f][0]], h[kHexFaces[f][1]], h[kHexFaces[f][2]], h[kHexFaces[f][3]]};
+}
+
+}  // namespace hexref
