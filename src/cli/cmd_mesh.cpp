@@ -1,6 +1,7 @@
 #include <tbb/global_control.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -27,10 +28,13 @@ const std::vector<OptionSpec> kMeshOptions = {
     {"--domain", true, "x0,y0,z0,x1,y1,z1 (default: bounding box grown by --margin, made a cube)"},
     {"--margin", true, "domain margin per side, relative to the longest side (default 0.1)"},
     {"--split", true, "adaptive (default) | uniform"},
-    {"--smooth", true, "smoothing steps (smoothing is built in issue 4; only 0 is accepted now)"},
-    {"--features", false, "feature detection (issue 4; refused now)"},
-    {"--no-features", false, "no feature detection"},
-    {"--merge-angle", true, "boundary cell merging (issue 4; refused now)"},
+    {"--smooth", true, "centroid smoothing steps with the exact Jacobian gate (default 10; 0: none)"},
+    {"--smooth-quality", true, "also undo moves leaving a hex below this scaled Jacobian (default 0: positivity only)"},
+    {"--features", false, "feature detection and crease rules (default)"},
+    {"--no-features", false, "no feature detection: every interface vertex uses the surface rule"},
+    {"--feature-angle", true, "degrees: normals further apart make a feature (default acos 0.9 = 25.84)"},
+    {"--corner-angle", true, "degrees: a feature is a corner when a normal is within this of the crease axis (default acos 0.7 = 45.57)"},
+    {"--merge-angle", true, "boundary cell merging (S58-S60; not built, refused)"},
     {"--check", true, "cheap (default) | full: which invariants run after meshing"},
     {"--threads", true, "worker threads (default: all cores); output is identical for every count"},
     {"--msh-version", true, "4.1 (default) | 2.2 for .msh output"},
@@ -83,11 +87,26 @@ MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
   o.split_tunnels = args.has("--split-tunnels");
   o.snap_factor = args.number("--snap-factor", 1.0);
   if (!(o.snap_factor >= 0 && o.snap_factor <= 2)) throw Error(ErrorKind::BadOption, "--snap-factor must be in [0, 2]");
-  if (args.integer("--smooth", 0) != 0)
-    throw Error(ErrorKind::BadOption, "--smooth: centroid smoothing is not built yet (issue 4); use --smooth 0");
-  if (args.has("--features")) throw Error(ErrorKind::BadOption, "--features: feature detection is not built yet (issue 4)");
-  if (args.has("--merge-angle")) throw Error(ErrorKind::BadOption, "--merge-angle: cell merging is not built yet (issue 4)");
-  parameters = {{"split", split}, {"check", check}, {"scaffold", "cuboid"}, {"smooth", 0}, {"features", false},
+  o.smooth.steps = args.integer("--smooth", 10);
+  if (o.smooth.steps < 0 || o.smooth.steps > 1000) throw Error(ErrorKind::BadOption, "--smooth must be in [0, 1000]");
+  o.smooth.min_quality = args.number("--smooth-quality", 0);
+  if (!(o.smooth.min_quality >= 0 && o.smooth.min_quality < 1))
+    throw Error(ErrorKind::BadOption, "--smooth-quality must be in [0, 1)");
+  if (args.has("--features") && args.has("--no-features"))
+    throw Error(ErrorKind::BadOption, "give --features or --no-features, not both");
+  o.features.enabled = !args.has("--no-features");
+  auto angle = [&](const char* name, double fallback_cos) {
+    if (!args.has(name)) return fallback_cos;
+    const double deg = args.number(name, 0);
+    if (!(deg > 0 && deg < 90)) throw Error(ErrorKind::BadOption, std::string(name) + " must be in (0, 90) degrees");
+    return std::cos(deg * M_PI / 180);
+  };
+  o.features.cos_sharp = angle("--feature-angle", 0.9);
+  o.features.cos_corner = angle("--corner-angle", 0.7);
+  if (args.has("--merge-angle")) throw Error(ErrorKind::BadOption, "--merge-angle: cell merging (S58-S60) is not built");
+  parameters = {{"split", split}, {"check", check}, {"scaffold", "cuboid"}, {"smooth", o.smooth.steps},
+                {"smooth_quality", o.smooth.min_quality}, {"features", o.features.enabled},
+                {"feature_cos", o.features.cos_sharp}, {"corner_cos", o.features.cos_corner},
                 {"cut_clamp", o.final_split.cut_clamp}, {"snap_factor", o.snap_factor},
                 {"split_tunnels", o.split_tunnels}, {"extra_levels", o.extra_levels},
                 {"tolerance_rounding", args.value("--tolerance-rounding").value_or("linear")}};

@@ -141,6 +141,16 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
     break;
   }
 
+  // S42-S57: features, then smoothing with the exact gate, on the final mesh; the invariants check its result.
+  if (options.smooth.steps > 0 || options.features.enabled) {
+    say("smoothing");
+    const InterfaceSet iface = interface_quads(result.mesh, result.parent_region);
+    const std::vector<FeatureTag> tags =
+        detect_features(result.mesh, iface, surfaces, result.tolerance.rounded, options.features, result.features);
+    smooth_mesh(result.mesh, input.domain, iface, tags, surfaces, options.smooth, result.smoothing);
+    clock.lap("smoothing");
+  }
+
   say("invariants");
   const HexMesh& m = result.mesh;
   result.invariants.push_back(check_hex_vertices(m));
@@ -158,6 +168,7 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
 
   say("measurements");
   const JacobianSummary q = summarize_jacobians(m);
+  result.quality = q;
   result.inverted = q.inverted;
   result.min_scaled_jacobian = q.min_scaled_jacobian;
   result.mean_scaled_jacobian = q.mean_scaled_jacobian;

@@ -1,6 +1,7 @@
 // The pipeline of `hexref mesh` from the cuboid scaffold (paper 3.3): octree (S23-S26), tolerance (S27),
 // recursive tri-linear splitting (S29-S33, S40), vertex classification (S34), the final split with the
-// boundary-cell case table (S35-S38), then the invariants after the stages (spec/invariants.md).
+// boundary-cell case table (S35-S38), feature detection and centroid smoothing with the exact Jacobian gate
+// (S42-S57, spec/smoothing.md), then the invariants after the stages (spec/invariants.md).
 // Library code: no printing; progress goes to an optional callback.
 #pragma once
 #include <functional>
@@ -10,7 +11,10 @@
 #include "core/hex_mesh.h"
 #include "core/invariant_report.h"
 #include "core/surface.h"
+#include "features/feature_detection.h"
 #include "invariants/mesh_invariants.h"
+#include "quality/jacobian.h"
+#include "smooth/centroid_smoothing.h"
 #include "subdivide/cell_tree.h"
 #include "subdivide/final_split.h"
 #include "subdivide/tolerance.h"
@@ -29,6 +33,8 @@ struct MeshOptions {
   int extra_levels = 2;      // S38: how many levels deeper a run may go when two surfaces share a cell
   bool split_tunnels = false;  // S38 literal: go one level deeper while tunnel cells remain (costly)
   double snap_factor = 1.0;  // corners within snap_factor * tolerance_rounded may be snapped (1: the BOUNDARY band)
+  FeatureOptions features;  // S42-S45
+  SmoothOptions smooth;      // S46-S57 (steps = 0: no smoothing)
   CheckLevel check = CheckLevel::Cheap;
 };
 
@@ -61,6 +67,9 @@ struct MeshResult {
   CellTreeStats tree;
   ClassificationStats classification;
   FinalSplitStats final_split;
+  FeatureStats features;
+  SmoothStats smoothing;
+  JacobianSummary quality;  // of the output mesh (histogram included)
   std::vector<InvariantReport> invariants;
   std::vector<InterfaceTopology> interfaces;
   std::vector<RegionVolume> region_volumes;

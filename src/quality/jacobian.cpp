@@ -1,5 +1,7 @@
 #include "quality/jacobian.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -7,56 +9,104 @@
 
 namespace hexref {
 
-double scaled_jacobian(const HexMesh& mesh, size_t e) {
-  const Hex& h = mesh.hexes[e];
-  double best = 1;
+namespace {
+
+// The three edge vectors of the 9 samples: 8 corners, then the centre's principal axes.
+std::array<std::array<Vec3, 3>, 9> sample_frames(const HexPoints& x) {
+  std::array<std::array<Vec3, 3>, 9> f;
   for (int c = 0; c < 8; ++c) {
     const auto& n = kCornerNeighbours[c];
-    const Vec3 x = mesh.vertices[h[c]];
-    const Vec3 a = mesh.vertices[h[n[0]]] - x, b = mesh.vertices[h[n[1]]] - x, d = mesh.vertices[h[n[2]]] - x;
-    const double l = norm(a) * norm(b) * norm(d);
-    best = std::min(best, l > 0 ? dot(a, cross(b, d)) / l : -1.0);
+    f[c] = {x[n[0]] - x[c], x[n[1]] - x[c], x[n[2]] - x[c]};
   }
-  return best;
+  f[8] = {(x[1] - x[0]) + (x[2] - x[3]) + (x[5] - x[4]) + (x[6] - x[7]),
+          (x[3] - x[0]) + (x[2] - x[1]) + (x[7] - x[4]) + (x[6] - x[5]),
+          (x[4] - x[0]) + (x[5] - x[1]) + (x[6] - x[2]) + (x[7] - x[3])};
+  return f;
 }
 
-double condition_number(const HexMesh& mesh, size_t e) {
-  const Hex& h = mesh.hexes[e];
+}  // namespace
+
+HexPoints hex_points(const HexMesh& mesh, size_t e) {
+  HexPoints x;
+  for (int i = 0; i < 8; ++i) x[i] = mesh.vertices[mesh.hexes[e][i]];
+  return x;
+}
+
+std::array<double, 9> jacobian_determinants(const HexPoints& x) {
+  std::array<double, 9> d;
+  const auto f = sample_frames(x);
+  for (int s = 0; s < 9; ++s) d[s] = dot(f[s][0], cross(f[s][1], f[s][2]));
+  return d;
+}
+
+double scaled_jacobian(const HexPoints& x) {
+  double best = 1;
+  for (const auto& e : sample_frames(x)) {
+    const double l = norm(e[0]) * norm(e[1]) * norm(e[2]);
+    if (!(l > 0)) return -1;  // a collapsed edge or axis: degenerate
+    best = std::min(best, dot(e[0], cross(e[1], e[2])) / l);
+  }
+  return std::max(best, -1.0);
+}
+
+double condition_number(const HexPoints& x) {
   double worst = 1;
-  for (int c = 0; c < 8; ++c) {
-    const auto& n = kCornerNeighbours[c];
-    const Vec3 x = mesh.vertices[h[c]];
-    const Vec3 a = mesh.vertices[h[n[0]]] - x, b = mesh.vertices[h[n[1]]] - x, d = mesh.vertices[h[n[2]]] - x;
-    const double det = dot(a, cross(b, d));
+  for (const auto& e : sample_frames(x)) {
+    const double det = dot(e[0], cross(e[1], e[2]));
     if (!(det > 0)) return INFINITY;
-    // ||J^-1||_F = ||adj(J)||_F / det, the adjugate's rows being the pairwise cross products.
-    const double jf2 = dot(a, a) + dot(b, b) + dot(d, d);
-    const Vec3 c1 = cross(b, d), c2 = cross(d, a), c3 = cross(a, b);
+    // ||J^-1||_F = ||adj J||_F / det, the adjugate's rows being the pairwise cross products.
+    const double jf2 = dot(e[0], e[0]) + dot(e[1], e[1]) + dot(e[2], e[2]);
+    const Vec3 c1 = cross(e[1], e[2]), c2 = cross(e[2], e[0]), c3 = cross(e[0], e[1]);
     const double af2 = dot(c1, c1) + dot(c2, c2) + dot(c3, c3);
     worst = std::max(worst, std::sqrt(jf2 * af2) / det / 3);
   }
   return worst;
 }
 
-JacobianSummary summarize_jacobians(const HexMesh& mesh) {
-  JacobianSummary s;
-  double sum = 0;
-  for (size_t e = 0; e < mesh.hexes.size(); ++e) {
-    const double q = scaled_jacobian(mesh, e);
-    s.min_scaled_jacobian = std::min(s.min_scaled_jacobian, q);
-    s.max_condition = std::max(s.max_condition, condition_number(mesh, e));
-    sum += q;
-    const Hex& h = mesh.hexes[e];
-    for (int c = 0; c < 8; ++c) {
-      const auto& n = kCornerNeighbours[c];
-      if (exact::orient3d(mesh.vertices[h[c]], mesh.vertices[h[n[0]]], mesh.vertices[h[n[1]]], mesh.vertices[h[n[2]]]) !=
-          Sign::Positive) {
-        ++s.inverted;
-        break;
-      }
-    }
+double edge_ratio(const HexPoints& x) {
+  double lo = INFINITY, hi = 0;
+  for (const auto& e : kHexEdges) {
+    const double l = norm(x[e[1]] - x[e[0]]);
+    lo = std::min(lo, l);
+    hi = std::max(hi, l);
   }
-  if (!mesh.hexes.empty()) s.mean_scaled_jacobian = sum / mesh.hexes.size();
+  return lo > 0 ? hi / lo : INFINITY;
+}
+
+bool corners_positive_exact(const HexPoints& x) {
+  for (int c = 0; c < 8; ++c) {
+    const auto& n = kCornerNeighbours[c];
+    if (exact::orient3d(x[c], x[n[0]], x[n[1]], x[n[2]]) != Sign::Positive) return false;
+  }
+  return true;
+}
+
+double scaled_jacobian(const HexMesh& mesh, size_t e) { return scaled_jacobian(hex_points(mesh, e)); }
+double condition_number(const HexMesh& mesh, size_t e) { return condition_number(hex_points(mesh, e)); }
+
+JacobianSummary summarize_jacobians(const HexMesh& mesh) {
+  const size_t n = mesh.hexes.size();
+  std::vector<double> sj(n), cond(n), ratio(n);
+  std::vector<char> positive(n);
+  tbb::parallel_for(size_t(0), n, [&](size_t e) {
+    const HexPoints x = hex_points(mesh, e);
+    sj[e] = scaled_jacobian(x);
+    cond[e] = condition_number(x);
+    ratio[e] = edge_ratio(x);
+    positive[e] = corners_positive_exact(x);
+  });
+  JacobianSummary s;
+  double sum = 0;  // summed in index order: deterministic for any thread count
+  for (size_t e = 0; e < n; ++e) {
+    s.min_scaled_jacobian = std::min(s.min_scaled_jacobian, sj[e]);
+    s.max_condition = std::max(s.max_condition, cond[e]);
+    s.max_edge_ratio = std::max(s.max_edge_ratio, ratio[e]);
+    sum += sj[e];
+    if (!positive[e]) ++s.inverted;
+    if (sj[e] < 0) ++s.below_zero;
+    else ++s.histogram[std::min(9, static_cast<int>(sj[e] * 10))];
+  }
+  if (n) s.mean_scaled_jacobian = sum / n;
   return s;
 }
 

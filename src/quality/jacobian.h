@@ -1,16 +1,43 @@
-// Corner Jacobians and the scaled Jacobian of a hex (paper S53-S54, Verdict's definitions, VTK order).
-// The scaled Jacobian of a corner is det[e1,e2,e3] / (|e1||e2||e3|) with e_i the edges to its 3 neighbours;
-// the hex's value is the minimum over its 8 corners (Verdict adds the centre; see spec/quality.md). A corner
-// with a zero-length edge gets -1 (degenerate is never reported as good).
-// Arithmetic: floating point (a measurement); inversion counts use exact orient3d.
+// Hex quality metrics (paper S53-S55), Verdict-compatible definitions in VTK node order (core/hex_mesh.h).
+//
+// Corner Jacobian of corner c: J_c = [x_a - x_c, x_b - x_c, x_d - x_c] with (a, b, d) = kCornerNeighbours[c].
+// Centre Jacobian (Verdict's 9th sample): the principal axes
+//   X1 = (x1-x0)+(x2-x3)+(x5-x4)+(x6-x7), X2 = (x3-x0)+(x2-x1)+(x7-x4)+(x6-x5), X3 = (x4-x0)+(x5-x1)+(x6-x2)+(x7-x3),
+// i.e. 4 times the derivatives of the tri-linear map at the parameter centre.
+//   scaled Jacobian: min over the 9 samples of det[e1,e2,e3] / (|e1||e2||e3|), in [-1, 1], 1 for a cube
+//     (Verdict's hex_scaled_jacobian);
+//   condition: max over the 9 samples of ||J||_F ||J^-1||_F / 3 = ||J||_F ||adj J||_F / (3 det J), 1 for a cube
+//     (Verdict's hex_condition);
+//   edge ratio: longest / shortest of the 12 edges (Verdict's hex_edge_ratio).
+// Degenerate elements are never reported as good (where Verdict returns its DBL_MAX sentinel, or a value of
+// the wrong sign): a zero-length edge or axis gives scaled Jacobian -1, condition and edge ratio +infinity; a
+// non-positive determinant gives condition +infinity.
+//
+// Arithmetic: floating point (measurements). Inversion counts (`inverted`) use exact orient3d on the doubles.
+// Complexity: O(1) per hex; summarize_jacobians O(hexes), parallel, deterministic (reduction in index order).
 #pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
 #include "core/hex_mesh.h"
 
 namespace hexref {
 
+using HexPoints = std::array<Vec3, 8>;
+
+HexPoints hex_points(const HexMesh& mesh, size_t hex);
+
+// The 8 corner determinants (index 0-7) and the centre determinant of the principal axes (index 8, which is
+// 64 times the tri-linear Jacobian at the centre).
+std::array<double, 9> jacobian_determinants(const HexPoints& x);
+double scaled_jacobian(const HexPoints& x);
+double condition_number(const HexPoints& x);
+double edge_ratio(const HexPoints& x);
+// True when every corner determinant is > 0, decided exactly (orient3d).
+bool corners_positive_exact(const HexPoints& x);
+
 double scaled_jacobian(const HexMesh& mesh, size_t hex);
-// The 3D condition number ||J||_F ||J^-1||_F / 3, maximised over the 8 corners (1 for a cube; +infinity for a
-// corner with a non-positive determinant: degenerate is never reported as good).
 double condition_number(const HexMesh& mesh, size_t hex);
 
 struct JacobianSummary {
@@ -18,6 +45,11 @@ struct JacobianSummary {
   double min_scaled_jacobian = 1;
   double mean_scaled_jacobian = 0;
   double max_condition = 1;
+  double max_edge_ratio = 1;
+  // Scaled Jacobian histogram: bin i counts values in [i/10, (i+1)/10) (bin 9 includes 1); values < 0 are
+  // counted in `below_zero`, not in the bins.
+  std::array<int64_t, 10> histogram{};
+  int64_t below_zero = 0;
 };
 JacobianSummary summarize_jacobians(const HexMesh& mesh);
 

@@ -89,7 +89,29 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
                        {"min_scaled_jacobian", result.min_scaled_jacobian},
                        {"mean_scaled_jacobian", result.mean_scaled_jacobian},
                        {"max_condition", std::isfinite(result.max_condition) ? nlohmann::json(result.max_condition)
-                                                                              : nlohmann::json("inf")}};
+                                                                              : nlohmann::json("inf")},
+                       {"max_edge_ratio", std::isfinite(result.quality.max_edge_ratio)
+                                              ? nlohmann::json(result.quality.max_edge_ratio)
+                                              : nlohmann::json("inf")},
+                       {"scaled_jacobian_histogram", result.quality.histogram},
+                       {"scaled_jacobian_below_zero", result.quality.below_zero}};
+  report["features"] = {{"vertices_sampled", result.features.vertices_sampled},
+                        {"edge_vertices", result.features.edge_vertices},
+                        {"corner_vertices", result.features.corner_vertices}};
+  const SmoothStats& sm = result.smoothing;
+  report["smoothing"] = {{"steps_requested", sm.steps_requested},
+                         {"steps_performed", sm.steps_performed},
+                         {"moves_undone", sm.moves_undone},
+                         {"gate_rounds", sm.gate_rounds},
+                         {"vertices",
+                          {{"interface", sm.interface_vertices}, {"crease", sm.crease_vertices},
+                           {"fixed_feature", sm.fixed_feature_vertices}, {"volume", sm.volume_vertices},
+                           {"box", sm.box_vertices}, {"hanging", sm.hanging_vertices}}},
+                         {"min_scaled_jacobian_before", sm.min_scaled_jacobian_before},
+                         {"min_scaled_jacobian_after", sm.min_scaled_jacobian_after},
+                         {"mean_scaled_jacobian_before", sm.mean_scaled_jacobian_before},
+                         {"mean_scaled_jacobian_after", sm.mean_scaled_jacobian_after},
+                         {"hanging_reset_inverted", sm.hanging_reset_inverted}};
   nlohmann::json volumes = nlohmann::json::array();
   for (const auto& v : result.region_volumes)
     volumes.push_back({{"region", v.region}, {"mesh", v.mesh}, {"exact", v.exact},

@@ -1,0 +1,57 @@
+#include "features/interface_quads.h"
+
+#include <algorithm>
+
+namespace hexref {
+
+InterfaceSet interface_quads(const HexMesh& mesh, const std::vector<int>& parent_region) {
+  struct Face {
+    std::array<uint32_t, 4> key;
+    uint32_t hex;
+    uint8_t face;
+  };
+  std::vector<Face> faces;
+  faces.reserve(mesh.hexes.size() * 6);
+  for (size_t e = 0; e < mesh.hexes.size(); ++e)
+    for (int f = 0; f < 6; ++f) {
+      Face x{{}, static_cast<uint32_t>(e), static_cast<uint8_t>(f)};
+      for (int i = 0; i < 4; ++i) x.key[i] = mesh.hexes[e][kHexFaces[f][i]];
+      std::sort(x.key.begin(), x.key.end());
+      faces.push_back(x);
+    }
+  std::sort(faces.begin(), faces.end(), [](const Face& a, const Face& b) {
+    return a.key != b.key ? a.key < b.key : a.hex < b.hex;
+  });
+  InterfaceSet s;
+  s.vertex_object.assign(mesh.vertices.size(), -1);
+  auto object_of = [&](int child, int parent) {
+    return child >= 1 && child - 1 < static_cast<int>(parent_region.size()) && parent_region[child - 1] == parent
+               ? child - 1
+               : -1;
+  };
+  for (size_t i = 0; i + 1 < faces.size(); ++i) {
+    if (faces[i].key != faces[i + 1].key) continue;
+    const Face& a = faces[i];
+    const Face& b = faces[++i];
+    const int ra = mesh.region[a.hex], rb = mesh.region[b.hex];
+    if (ra == rb) continue;
+    InterfaceQuad q;
+    const Face* inner = &a;
+    q.object = object_of(ra, rb);
+    if (q.object < 0 && (q.object = object_of(rb, ra)) >= 0) inner = &b;
+    for (int k = 0; k < 4; ++k) q.v[k] = mesh.hexes[inner->hex][kHexFaces[inner->face][k]];
+    for (uint32_t v : q.v) s.vertex_object[v] = q.object;
+    s.quads.push_back(q);
+  }
+  s.vertex_quad_start.assign(mesh.vertices.size() + 1, 0);
+  for (const auto& q : s.quads)
+    for (uint32_t v : q.v) ++s.vertex_quad_start[v + 1];
+  for (size_t v = 0; v < mesh.vertices.size(); ++v) s.vertex_quad_start[v + 1] += s.vertex_quad_start[v];
+  s.vertex_quads.resize(s.vertex_quad_start.back());
+  std::vector<uint32_t> fill(s.vertex_quad_start.begin(), s.vertex_quad_start.end() - 1);
+  for (uint32_t q = 0; q < s.quads.size(); ++q)
+    for (uint32_t v : s.quads[q].v) s.vertex_quads[fill[v]++] = q;
+  return s;
+}
+
+}  // namespace hexref
