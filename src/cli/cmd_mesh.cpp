@@ -29,7 +29,7 @@ const std::vector<OptionSpec> kMeshOptions = {
     {"--margin", true, "domain margin per side, relative to the longest side (default 0.1)"},
     {"--split", true, "adaptive (default) | uniform"},
     {"--smooth", true, "centroid smoothing steps with the exact Jacobian gate (default 10; 0: none)"},
-    {"--smooth-quality", true, "also undo moves leaving a hex below this scaled Jacobian (default 0: positivity only)"},
+    {"--smooth-quality", true, "also undo moves leaving a hex below min(this, its scaled Jacobian before the step) (default 0.3; 0: positivity only, the paper)"},
     {"--features", false, "feature detection and crease rules (default)"},
     {"--no-features", false, "no feature detection: every interface vertex uses the surface rule"},
     {"--feature-angle", true, "degrees: normals further apart make a feature (default acos 0.9 = 25.84)"},
@@ -89,7 +89,7 @@ MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
   if (!(o.snap_factor >= 0 && o.snap_factor <= 2)) throw Error(ErrorKind::BadOption, "--snap-factor must be in [0, 2]");
   o.smooth.steps = args.integer("--smooth", 10);
   if (o.smooth.steps < 0 || o.smooth.steps > 1000) throw Error(ErrorKind::BadOption, "--smooth must be in [0, 1000]");
-  o.smooth.min_quality = args.number("--smooth-quality", 0);
+  o.smooth.min_quality = args.number("--smooth-quality", 0.3);
   if (!(o.smooth.min_quality >= 0 && o.smooth.min_quality < 1))
     throw Error(ErrorKind::BadOption, "--smooth-quality must be in [0, 1)");
   if (args.has("--features") && args.has("--no-features"))

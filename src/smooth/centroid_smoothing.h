@@ -37,7 +37,7 @@ namespace hexref {
 struct SmoothOptions {
   int steps = 10;
   bool project = true;       // S52: project interface vertices onto the surface each step
-  double min_quality = 0;    // quality gate (0: off, the paper's positivity gate only)
+  double min_quality = 0.3;  // quality gate (beyond the paper; 0: the positivity gate only)
 };
 
 struct SmoothStats {
