@@ -71,6 +71,7 @@ class Smoother {
     std::vector<Vec3> next(n);
     std::vector<char> moved(n);
     std::vector<double> before_quality;
+    double floor = 0;
     for (int step = 0; step < options_.steps; ++step) {
       const std::vector<Vec3> old = m_.vertices;
       tbb::parallel_for(size_t(0), n, [&](size_t v) { next[v] = new_position(old, v); });
@@ -92,6 +93,8 @@ class Smoother {
           for (int k = 0; k < 8; ++k) x[k] = old[m_.hexes[check[i]][k]];
           before_quality[check[i]] = scaled_jacobian(x);
         });
+        // The floor never goes below the mesh's minimum before the step: the minimum cannot decrease.
+        floor = std::max(options_.min_quality, global_min(old));
       }
       int64_t kept = static_cast<int64_t>(moved_list.size());
       for (;;) {
@@ -101,7 +104,7 @@ class Smoother {
           bad[i] = !corners_positive_exact(x);
           if (!bad[i] && options_.min_quality > 0) {
             const double q = scaled_jacobian(x);
-            bad[i] = q < std::min(options_.min_quality, before_quality[check[i]]);
+            bad[i] = q < std::min(floor, before_quality[check[i]]);
           }
         });
         std::vector<uint32_t> undone;
@@ -304,6 +307,16 @@ class Smoother {
     for (uint32_t h : out) mark_[h] = 0;
     std::sort(out.begin(), out.end());
     return out;
+  }
+
+  double global_min(const std::vector<Vec3>& x) const {
+    std::vector<double> q(m_.hexes.size());
+    tbb::parallel_for(size_t(0), m_.hexes.size(), [&](size_t e) {
+      HexPoints p;
+      for (int k = 0; k < 8; ++k) p[k] = x[m_.hexes[e][k]];
+      q[e] = scaled_jacobian(p);
+    });
+    return q.empty() ? 1.0 : *std::min_element(q.begin(), q.end());
   }
 
   bool hexes_valid(const std::vector<uint32_t>& hexes) const {

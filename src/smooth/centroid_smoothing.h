@@ -18,7 +18,8 @@
 // around the undone vertices are checked again, until none is inverted. Each round undoes at least one vertex
 // (a hex whose vertices all kept their old positions is as valid as before), so the loop ends. Optional quality
 // gate (`min_quality` > 0, beyond the paper): a moved vertex is also undone when a hex around it ends with a
-// scaled Jacobian below min(min_quality, its value before the step).
+// scaled Jacobian below min(its value before the step, max(min_quality, the mesh's minimum before the step)),
+// so the mesh's minimum scaled Jacobian never decreases.
 //
 // Pre: I-JAC (every corner determinant > 0, exact), I-HANG. Post: I-JAC and I-HANG still hold, box vertices stay
 // on their planes bit-exactly. Arithmetic: positions floating point; the gate exact. Complexity per step:

@@ -197,7 +197,6 @@ void expect_smoothed_mesh_is_good(const MeshResult& r, bool strict) {
   EXPECT_GT(r.min_scaled_jacobian, 0);
   EXPECT_GE(r.smoothing.min_scaled_jacobian_after, r.smoothing.min_scaled_jacobian_before);
   if (strict) {
-    EXPECT_GT(r.smoothing.min_scaled_jacobian_after, r.smoothing.min_scaled_jacobian_before);
     EXPECT_LE(r.max_distance_mesh_to_surface, r.tolerance.rounded);
   }
 }
@@ -212,6 +211,19 @@ TEST(Smooth, BundledExamplesAtLevel5) {
     const MeshResult r = run_mesh_pipeline(in, o, {});
     EXPECT_EQ(r.smoothing.steps_requested, 10);
     expect_smoothed_mesh_is_good(r, true);
+  }
+}
+
+TEST(Smooth, BundledExamplesImproveTheMinimum) {
+  // sharp-box is left out: its minimum (0.436 at level 5) is already above the quality floor and is kept, not
+  // raised (measured); the others start at the cut-clamp slivers and must improve.
+  for (const std::string& name : {"icosphere", "torus", "two-ellipsoids", "nested-spheres"}) {
+    SCOPED_TRACE(name);
+    const PipelineInput in = pipeline_input({{name, examples::example(name)}});
+    MeshOptions o;
+    o.levels = 5;
+    const MeshResult r = run_mesh_pipeline(in, o, {});
+    EXPECT_GT(r.smoothing.min_scaled_jacobian_after, r.smoothing.min_scaled_jacobian_before);
   }
 }
 
