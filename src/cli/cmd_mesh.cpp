@@ -40,7 +40,7 @@ const std::vector<OptionSpec> kMeshOptions = {
     {"--check", true, "cheap (default) | full: which invariants run after meshing"},
     {"--threads", true, "worker threads (default: all cores); output is identical for every count"},
     {"--msh-version", true, "4.1 (default) | 2.2 for .msh output"},
-    {"--cut-clamp", true, "cut points stay in [c, 1-c] of their cell edge (default 0.1)"},
+    {"--cut-clamp", true, "cut points stay in [c, 1-c] of their cell edge (default 0.25)"},
     {"--extra-levels", true, "levels a run may add when two surfaces share a cell (default 2)"},
     {"--split-tunnels", false, "S38 literally: while tunnel cells remain, mesh one level deeper (within --extra-levels)"},
     {"--snap-factor", true, "BOUNDARY corners within this many tolerances may be snapped across the surface to avoid a bridge piece (default 1)"},
@@ -104,7 +104,7 @@ MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
   if (check == "cheap") o.check = CheckLevel::Cheap;
   else if (check == "full") o.check = CheckLevel::Full;
   else throw Error(ErrorKind::BadOption, "--check must be cheap or full, not '" + check + "'");
-  o.final_split.cut_clamp = args.number("--cut-clamp", 0.1);
+  o.final_split.cut_clamp = args.number("--cut-clamp", 0.25);
   if (!(o.final_split.cut_clamp >= 0.01 && o.final_split.cut_clamp <= 0.45))
     throw Error(ErrorKind::BadOption, "--cut-clamp must be in [0.01, 0.45]");
   o.extra_levels = args.integer("--extra-levels", 2);

@@ -22,7 +22,7 @@
 namespace hexref {
 
 struct FinalSplitOptions {
-  double cut_clamp = 0.1;  // cut points stay within [clamp, 1 - clamp] of their cell edge
+  double cut_clamp = 0.25; // cut points stay within [clamp, 1 - clamp] of their cell edge
   double snap_band = 0;    // corners this close to the surface may be snapped across it (the pipeline sets it)
 };
 
