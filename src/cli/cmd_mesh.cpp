@@ -180,19 +180,11 @@ int cmd_mesh(const std::vector<std::string>& argv) {
 
   std::vector<std::string> notes;
   const LoadedInput input = load_surfaces(args.positional(), notes);
-  PipelineInput pin;
-  pin.objects = input.objects;
-  for (const auto& info : input.info) {
-    pin.nesting_depth.push_back(info.orientation.nesting_depth);
-    pin.euler.push_back(info.topology.euler);
-    pin.volume.push_back(info.topology.signed_volume);
-  }
-  if (args.has("--domain")) {
-    if (args.has("--margin")) throw Error(ErrorKind::BadOption, "give --domain or --margin, not both");
-    pin.domain = parse_domain(*args.value("--domain"));
-  } else {
-    pin.domain = cube_around(domain_from_margin(input.objects, args.number("--margin", 0.1)));
-  }
+  if (args.has("--domain") && args.has("--margin"))
+    throw Error(ErrorKind::BadOption, "give --domain or --margin, not both");
+  const PipelineInput pin = make_pipeline_input(
+      input, args.has("--domain") ? parse_domain(*args.value("--domain"))
+                                  : cube_around(domain_from_margin(input.objects, args.number("--margin", 0.1))));
   check_inside_domain(input.objects, pin.domain);
 
   const bool show = !args.has("--quiet") && ::isatty(2);

@@ -109,6 +109,18 @@ void measure_volumes(const PipelineInput& input, MeshResult& result) {
 
 }  // namespace
 
+PipelineInput make_pipeline_input(const LoadedInput& input, const Box3& domain) {
+  PipelineInput p;
+  p.objects = input.objects;
+  for (const auto& info : input.info) {
+    p.nesting_depth.push_back(info.orientation.nesting_depth);
+    p.euler.push_back(info.topology.euler);
+    p.volume.push_back(info.topology.signed_volume);
+  }
+  p.domain = domain;
+  return p;
+}
+
 MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& options, const ProgressCallback& progress) {
   MeshResult result;
   Stopwatch clock(result.timings);

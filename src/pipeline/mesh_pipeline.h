@@ -11,6 +11,7 @@
 #include "core/hex_mesh.h"
 #include "core/invariant_report.h"
 #include "core/surface.h"
+#include "input/load_input.h"
 #include "features/feature_detection.h"
 #include "invariants/mesh_invariants.h"
 #include "quality/jacobian.h"
@@ -86,6 +87,9 @@ struct MeshResult {
     return true;
   }
 };
+
+// The pipeline's input from validated, oriented objects (input/load_input.h) and a domain box.
+PipelineInput make_pipeline_input(const LoadedInput& input, const Box3& domain);
 
 using ProgressCallback = std::function<void(const std::string& stage)>;
 

@@ -17,13 +17,7 @@ struct Meshed {
 Meshed mesh_icosphere(int levels) {
   LoadedInput loaded = prepare_objects({{"icosphere", examples::icosphere({0.013, 0.021, 0.007}, 1.0, 3)}});
   Meshed m;
-  m.input.objects = loaded.objects;
-  for (const auto& info : loaded.info) {
-    m.input.nesting_depth.push_back(info.orientation.nesting_depth);
-    m.input.euler.push_back(info.topology.euler);
-    m.input.volume.push_back(info.topology.signed_volume);
-  }
-  m.input.domain = Box3{{-1.5, -1.5, -1.5}, {1.5, 1.5, 1.5}};
+  m.input = make_pipeline_input(loaded, Box3{{-1.5, -1.5, -1.5}, {1.5, 1.5, 1.5}});
   MeshOptions options;
   options.levels = levels;
   options.check = CheckLevel::Full;

@@ -176,18 +176,10 @@ TEST(Smooth, HangingNodesStayAtTheirConstraint) {
 
 PipelineInput pipeline_input(const std::vector<std::pair<std::string, SurfaceMesh>>& files) {
   const LoadedInput loaded = prepare_objects(files);
-  PipelineInput in;
-  in.objects = loaded.objects;
-  for (const auto& info : loaded.info) {
-    in.nesting_depth.push_back(info.orientation.nesting_depth);
-    in.euler.push_back(info.topology.euler);
-    in.volume.push_back(info.topology.signed_volume);
-  }
-  const Box3 b = domain_from_margin(in.objects, 0.1);
+  const Box3 b = domain_from_margin(loaded.objects, 0.1);
   const Vec3 c = 0.5 * (b.lo + b.hi);
   const double h = 0.5 * b.longest_side();
-  in.domain = Box3{c - Vec3{h, h, h}, c + Vec3{h, h, h}};
-  return in;
+  return make_pipeline_input(loaded, Box3{c - Vec3{h, h, h}, c + Vec3{h, h, h}});
 }
 
 void expect_smoothed_mesh_is_good(const MeshResult& r, bool strict) {
