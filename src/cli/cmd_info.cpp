@@ -70,8 +70,4 @@ int cmd_info(const std::vector<std::string>& argv) {
   return 0;
 }
 
-int cmd_tet2hex(const std::vector<std::string>&) {
-  throw Error(ErrorKind::BadOption, "'hexref tet2hex' is reserved: it is built with the oracle (issue 6)");
-}
-
 }  // namespace hexref::cli

@@ -43,20 +43,6 @@ const std::vector<OptionSpec> kMeshOptions = {
     {"--help", false, "this help"},
 };
 
-Box3 cube_around(const Box3& b) {
-  const double side = b.longest_side();
-  Box3 c;
-  for (int i = 0; i < 3; ++i) {
-    const double mid = 0.5 * (b.lo[i] + b.hi[i]);
-    c.lo[i] = mid - 0.5 * side;
-    c.hi[i] = mid + 0.5 * side;
-    // Keep the original box inside after rounding.
-    c.lo[i] = std::min(c.lo[i], b.lo[i]);
-    c.hi[i] = std::max(c.hi[i], b.hi[i]);
-  }
-  return c;
-}
-
 MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
   MeshOptions o;
   if (args.has("--tolerance") && args.has("--levels"))

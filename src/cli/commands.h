@@ -13,6 +13,7 @@ int cmd_mesh(const std::vector<std::string>& args);
 int cmd_example(const std::vector<std::string>& args);
 int cmd_check(const std::vector<std::string>& args);
 int cmd_tet2hex(const std::vector<std::string>& args);
+int cmd_compare(const std::vector<std::string>& args);
 
 // Reads every file (several objects per file allowed), validates and orients them (S2-S7).
 LoadedInput load_surfaces(const std::vector<std::string>& files, std::vector<std::string>& read_notes);

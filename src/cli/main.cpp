@@ -17,7 +17,8 @@ const char* kUsage =
     "  mesh FILE... -o OUT [options]  the all-hex mesh of the domain box (see hexref mesh --help)\n"
     "  example NAME -o FILE           write a bundled example surface (hexref example --list)\n"
     "  check MESH [--surface F...]    the invariants of any hex mesh (the oracle)\n"
-    "  tet2hex FILE... -o OUT         the TetGen tet-to-hex reference (issue 6: not built yet)\n\n"
+    "  tet2hex FILE... -o OUT         the TetGen tet-to-hex baseline (S89)\n"
+    "  compare A B [--surface F...]   two hex meshes of the same input side by side\n\n"
     "  --version, --help\n";
 
 }  // namespace
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
     if (command == "example") return hexref::cli::cmd_example(args);
     if (command == "check") return hexref::cli::cmd_check(args);
     if (command == "tet2hex") return hexref::cli::cmd_tet2hex(args);
+    if (command == "compare") return hexref::cli::cmd_compare(args);
     std::fprintf(stderr, "hexref: error [bad-option]: unknown command '%s'\n\n%s", command.c_str(), kUsage);
     return 2;
   } catch (const hexref::Error& e) {

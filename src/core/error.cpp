@@ -22,6 +22,7 @@ const char* error_kind_name(ErrorKind kind) {
     case ErrorKind::ResourceLimit: return "resource-limit";
     case ErrorKind::InvariantViolated: return "invariant-violated";
     case ErrorKind::WriteFailed: return "write-failed";
+    case ErrorKind::TetgenFailed: return "tetgen-failed";
   }
   return "unknown";
 }

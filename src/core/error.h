@@ -23,6 +23,8 @@ enum class ErrorKind {
   InvariantViolated,
   // I/O on output (exit 2)
   WriteFailed,
+  // The TetGen baseline (S89) failed or died on this input (exit 2)
+  TetgenFailed,
 };
 
 const char* error_kind_name(ErrorKind kind);  // e.g. "non-manifold-edge"

@@ -56,4 +56,15 @@ Box3 parse_domain(const std::string& text) {
   return box;
 }
 
+Box3 cube_around(const Box3& b) {
+  const double side = b.longest_side();
+  Box3 c;
+  for (int i = 0; i < 3; ++i) {
+    const double mid = 0.5 * (b.lo[i] + b.hi[i]);
+    c.lo[i] = std::fmin(mid - 0.5 * side, b.lo[i]);
+    c.hi[i] = std::fmax(mid + 0.5 * side, b.hi[i]);
+  }
+  return c;
+}
+
 }  // namespace hexref

@@ -20,4 +20,8 @@ Box3 domain_from_margin(const std::vector<SurfaceObject>& objects, double margin
 // values, or unless x0 < x1, y0 < y1 and z0 < z1.
 Box3 parse_domain(const std::string& text);
 
+// The cube of side b.longest_side() centred on b (S5 `cubify`); each side is widened where rounding of
+// mid +- side/2 would otherwise cut into b, so b stays inside. Shared by `hexref mesh` and `hexref tet2hex`.
+Box3 cube_around(const Box3& b);
+
 }  // namespace hexref
