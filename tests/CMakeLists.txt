@@ -10,7 +10,8 @@ foreach(dir ${HEXREF_TEST_DIRS})
       target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
       target_link_libraries(test_${name} PRIVATE hexref_lib GTest::gtest GTest::gtest_main)
       target_compile_definitions(test_${name} PRIVATE HEXREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                 HEXREF_BINARY="$<TARGET_FILE:hexref>")
+                                 HEXREF_BINARY="$<TARGET_FILE:hexref>" HEXREF_BUILD_DIR="${CMAKE_BINARY_DIR}"
+                                 HEXREF_CTEST="${CMAKE_CTEST_COMMAND}")
       if(name STREQUAL "octree")
         target_link_libraries(test_${name} PRIVATE CGAL::CGAL)  # octree_cgal_test.cpp cross-checks against CGAL
       endif()
