@@ -33,6 +33,8 @@ struct Case {
   int levels;
 };
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name << " (levels " << c.levels << ")"; }
+
 const std::vector<Case> kCases = {
     {"icosphere", "icosphere", "", 5},       {"torus", "torus", "", 5},
     {"two-ellipsoids", "two-ellipsoids", "", 5}, {"nested-spheres", "nested-spheres", "", 5},
