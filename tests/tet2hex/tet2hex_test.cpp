@@ -132,8 +132,10 @@ TEST(Tet2Hex, TetgenFailureIsANamedErrorNotACrash) {
     tetrahedralize_domain(objects, {0, 0}, domain, {});
     ADD_FAILURE() << "TetGen accepted intersecting facets";
   } catch (const Error& e) {
-    EXPECT_TRUE(e.kind() == ErrorKind::TetgenFailed || e.kind() == ErrorKind::InvariantViolated) << e.what();
-    EXPECT_NE(std::string(e.what()).find("TetGen"), std::string::npos) << e.what();
+    // TetGen's error code 3 reaches us through the terminatetetgen override (child exit status), not a crash.
+    EXPECT_EQ(e.kind(), ErrorKind::TetgenFailed) << e.what();
+    EXPECT_EQ(e.exit_code(), 2);
+    EXPECT_NE(std::string(e.what()).find("self-intersecting facets"), std::string::npos) << e.what();
   }
 }
 
