@@ -1,5 +1,7 @@
 #include "features/feature_detection.h"
 
+#include <algorithm>
+
 #include <tbb/parallel_for.h>
 
 #include <cmath>
@@ -37,13 +39,14 @@ std::vector<FeatureTag> detect_features(const HexMesh& mesh, const InterfaceSet&
     const TriangleOctree& tree = surfaces.octree(k);
     const Vec3 p = mesh.vertices[v];
     const Vec3 r{radius, radius, radius};
-    const std::vector<uint32_t> tris = tree.triangles_meeting_box(Box3{p - r, p + r});
+    std::vector<uint32_t> tris = tree.triangles_meeting_box(Box3{p - r, p + r});
+    // Canonical order and corners: the samples must not depend on triangle numbering.
+    std::sort(tris.begin(), tris.end(), [&](uint32_t a, uint32_t b) { return tree.canonical_less(a, b); });
     const size_t step = tris.size() > kMaxFeatureSamples ? (tris.size() + kMaxFeatureSamples - 1) / kMaxFeatureSamples : 1;
     std::vector<Vec3> normals;
-    const SurfaceMesh& s = tree.mesh();
     for (size_t i = 0; i < tris.size(); i += step) {
-      const Tri& t = s.triangles[tris[i]];
-      const Vec3 c = cross(s.vertices[t[1]] - s.vertices[t[0]], s.vertices[t[2]] - s.vertices[t[0]]);
+      const std::array<Vec3, 3> t = tree.canonical_corners(tris[i]);
+      const Vec3 c = cross(t[1] - t[0], t[2] - t[0]);
       const double l = norm(c);
       if (l > 0) normals.push_back((1.0 / l) * c);
     }

@@ -174,11 +174,30 @@ bool TriangleOctree::any_triangle_meets_box(const Box3& box) const {
   return false;
 }
 
+std::array<Vec3, 3> TriangleOctree::canonical_corners(uint32_t t) const {
+  int first = 0;
+  for (int k = 1; k < 3; ++k)
+    if (lex_less(corner(t, k), corner(t, first))) first = k;
+  return {corner(t, first), corner(t, (first + 1) % 3), corner(t, (first + 2) % 3)};
+}
+
+bool TriangleOctree::canonical_less(uint32_t a, uint32_t b) const {
+  const std::array<Vec3, 3> x = canonical_corners(a), y = canonical_corners(b);
+  for (int k = 0; k < 3; ++k) {
+    if (lex_less(x[k], y[k])) return true;
+    if (lex_less(y[k], x[k])) return false;
+  }
+  return a < b;
+}
+
 NearestResult TriangleOctree::nearest(const Vec3& p) const {
   NearestResult best;
   auto consider = [&](uint32_t t) {
-    const double d2 = exact::squared_distance(p, corner(t, 0), corner(t, 1), corner(t, 2));
-    if (d2 < best.squared_distance || (d2 == best.squared_distance && t < best.triangle)) best = {t, d2};
+    const std::array<Vec3, 3> c = canonical_corners(t);
+    const double d2 = exact::squared_distance(p, c[0], c[1], c[2]);
+    if (d2 < best.squared_distance ||
+        (d2 == best.squared_distance && (best.triangle == UINT32_MAX || canonical_less(t, best.triangle))))
+      best = {t, d2};
   };
   for (uint32_t t : overflow_) consider(t);
   // A node is skipped only when its lower bound is clearly above the best, so that equal distances found

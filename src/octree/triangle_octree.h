@@ -15,6 +15,7 @@
 //   side: exact parity of the +x ray from p + (eps^3, eps, eps^2) (exact/ray_crossing.h).
 #pragma once
 #include <cstddef>
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -58,8 +59,15 @@ class TriangleOctree {
   std::vector<uint32_t> triangles_meeting_box(const Box3& box) const;
   bool any_triangle_meets_box(const Box3& box) const;
 
-  // Closest triangle and its squared distance. Floating point.
+  // Closest triangle and its squared distance. Floating point, computed on each triangle's canonical corners
+  // and with ties broken by the canonical order, so the answer does not depend on triangle numbering.
   NearestResult nearest(const Vec3& p) const;
+
+  // A triangle's corners rotated to start at the lexicographically smallest (orientation kept): floating-point
+  // constructions on them give the same bits whatever the triangle's id or starting corner.
+  std::array<Vec3, 3> canonical_corners(uint32_t t) const;
+  // A total order on triangles by their canonical corners (ids only for identical geometry).
+  bool canonical_less(uint32_t a, uint32_t b) const;
 
   // Sign of (min over triangles of dist^2(p, t)) - w^2. Exact. Positive for an empty mesh.
   Sign compare_distance_to_surface(const Vec3& p, double w) const;

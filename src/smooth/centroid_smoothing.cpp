@@ -219,9 +219,8 @@ class Smoother {
     const TriangleOctree& tree = surfaces_.octree(object);
     const NearestResult r = tree.nearest(p);
     if (r.triangle == UINT32_MAX) return p;
-    const SurfaceMesh& s = tree.mesh();
-    const Tri& t = s.triangles[r.triangle];
-    return exact::closest_point(p, s.vertices[t[0]], s.vertices[t[1]], s.vertices[t[2]]);
+    const std::array<Vec3, 3> c = tree.canonical_corners(r.triangle);  // independent of triangle numbering
+    return exact::closest_point(p, c[0], c[1], c[2]);
   }
 
   Vec3 new_position(const std::vector<Vec3>& x, size_t v) const {

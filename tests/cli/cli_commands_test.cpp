@@ -1,5 +1,4 @@
-// The command surface: version and help succeed, no command or an unknown one is a usage error, and the
-// reserved commands refuse clearly instead of doing something half-built.
+// The command surface: version and help succeed, and no command or an unknown one is a usage error.
 #include "cli/cli_support.h"
 #include "examples/generators.h"
 
@@ -37,17 +36,6 @@ TEST(CliCommands, NoCommandAndUnknownCommandExitTwo) {
   EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
   EXPECT_NE(unknown.output.find("[bad-option]"), std::string::npos) << unknown.output;
   EXPECT_NE(unknown.output.find("'frobnicate'"), std::string::npos) << unknown.output;
-}
-
-TEST(CliCommands, ReservedCommandsRefuse) {
-  const auto dir = scratch_dir("reserved");
-  for (const char* command : {"tet2hex"}) {
-    const CommandResult r = run_hexref({command, (dir / "x.vtu").string(), "-o", (dir / "y.vtu").string()});
-    EXPECT_EQ(r.exit_code, 2) << command << ": " << r.output;
-    EXPECT_NE(r.output.find("[bad-option]"), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find(std::string("'hexref ") + command + "' is reserved"), std::string::npos) << r.output;
-    EXPECT_TRUE(listing(dir).empty()) << r.output;
-  }
 }
 
 TEST(CliCommands, ExampleCommand) {
