@@ -132,19 +132,7 @@ std::vector<uint32_t> TriangleOctree::triangles_meeting_box(const Box3& box) con
   std::vector<uint32_t> out;
   for (int k = 0; k < 3; ++k)
     if (box.lo[k] > box.hi[k]) return out;
-  NodeStack stack;
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const Node& node = nodes_[stack[--top]];
-    if (!boxes_meet(node.box, box)) continue;
-    if (node.first_child >= 0) {
-      for (int c = 0; c < 8; ++c) stack[top++] = static_cast<uint32_t>(node.first_child + c);
-      continue;
-    }
-    for (uint32_t i = node.begin; i < node.begin + node.count; ++i)
-      if (boxes_meet(tri_bbox_[ids_[i]], box)) out.push_back(ids_[i]);
-  }
+  collect_from_leaves([&](const Box3& b) { return boxes_meet(b, box); }, out);
   sort_unique(out);
   std::erase_if(out, [&](uint32_t t) { return !exact::triangle_meets_box(corner(t, 0), corner(t, 1), corner(t, 2), box); });
   for (uint32_t t : overflow_)
@@ -274,19 +262,7 @@ Sign TriangleOctree::side(const Vec3& p) const {
   std::vector<uint32_t> candidates;
   for (uint32_t t : overflow_)
     if (may_meet_ray(tri_bbox_[t], p)) candidates.push_back(t);
-  NodeStack stack;
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const Node& node = nodes_[stack[--top]];
-    if (!may_meet_ray(node.box, p)) continue;
-    if (node.first_child >= 0) {
-      for (int c = 0; c < 8; ++c) stack[top++] = static_cast<uint32_t>(node.first_child + c);
-      continue;
-    }
-    for (uint32_t i = node.begin; i < node.begin + node.count; ++i)
-      if (may_meet_ray(tri_bbox_[ids_[i]], p)) candidates.push_back(ids_[i]);
-  }
+  collect_from_leaves([&](const Box3& b) { return may_meet_ray(b, p); }, candidates);
   sort_unique(candidates);
   bool inside = false;
   for (uint32_t t : candidates)

@@ -88,6 +88,24 @@ class TriangleOctree {
   const Vec3& corner(uint32_t t, int k) const { return mesh_.vertices[mesh_.triangles[t][k]]; }
   bool meets(uint32_t t, const Box3& box) const;
   double scale_for(const Vec3& p) const;
+  // Appends the ids stored in the leaves whose box passes `keep`, filtered by `keep` on each triangle's bounding
+  // box (duplicates possible: a triangle is stored in every leaf it meets).
+  template <class Keep>
+  void collect_from_leaves(const Keep& keep, std::vector<uint32_t>& out) const {
+    std::array<uint32_t, 8 * kMaxDepthLimit + 8> stack;  // depth-first: at most 7 siblings pending per level
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+      const Node& node = nodes_[stack[--top]];
+      if (!keep(node.box)) continue;
+      if (node.first_child >= 0) {
+        for (int c = 0; c < 8; ++c) stack[top++] = static_cast<uint32_t>(node.first_child + c);
+        continue;
+      }
+      for (uint32_t i = node.begin; i < node.begin + node.count; ++i)
+        if (keep(tri_bbox_[ids_[i]])) out.push_back(ids_[i]);
+    }
+  }
 
   SurfaceMesh mesh_;
   std::vector<Box3> tri_bbox_;
