@@ -23,14 +23,6 @@ std::vector<int32_t> regions_present(const HexMesh& m) {
   return r;
 }
 
-void put_xyz(OutBuffer& out, const Vec3& p) {
-  out.put_double(p.x);
-  out.put(' ');
-  out.put_double(p.y);
-  out.put(' ');
-  out.put_double(p.z);
-}
-
 void put_physical_names(OutBuffer& out, const std::vector<int32_t>& regions) {
   if (regions.empty()) return;
   out.put("$PhysicalNames\n");
@@ -97,9 +89,9 @@ void write_msh41(OutBuffer& out, const HexMesh& m) {
       }
     out.put_int(regions.empty() ? 1 : int64_t(entity_region[e]) + 1);
     out.put(' ');
-    put_xyz(out, lo);
+    out.put_xyz(lo);
     out.put(' ');
-    put_xyz(out, hi);
+    out.put_xyz(hi);
     out.put(regions.empty() ? " 0 0\n" : " 1 ");
     if (!regions.empty()) {
       out.put_int(int64_t(entity_region[e]) + 1);
@@ -127,7 +119,7 @@ void write_msh41(OutBuffer& out, const HexMesh& m) {
       out.put('\n');
     }
     for (const Vec3& p : m.vertices) {
-      put_xyz(out, p);
+      out.put_xyz(p);
       out.put('\n');
     }
   }
@@ -168,7 +160,7 @@ void write_msh22(OutBuffer& out, const HexMesh& m) {
   for (size_t i = 0; i < m.vertices.size(); ++i) {
     out.put_int(int64_t(i) + 1);
     out.put(' ');
-    put_xyz(out, m.vertices[i]);
+    out.put_xyz(m.vertices[i]);
     out.put('\n');
   }
   out.put("$EndNodes\n$Elements\n");

@@ -74,11 +74,7 @@ void write_vtk(OutBuffer& out, const HexMesh& m) {
   out.put_int(int64_t(m.vertices.size()));
   out.put(" double\n");
   for (const Vec3& p : m.vertices) {
-    out.put_double(p.x);
-    out.put(' ');
-    out.put_double(p.y);
-    out.put(' ');
-    out.put_double(p.z);
+    out.put_xyz(p);
     out.put('\n');
   }
   out.put("CELLS ");

@@ -27,6 +27,13 @@ class OutBuffer {
   }
   void put_int(int64_t v);
   void put_double(double v);
+  void put_xyz(const Vec3& p) {  // "x y z", shortest round-trip decimals
+    put_double(p.x);
+    put(' ');
+    put_double(p.y);
+    put(' ');
+    put_double(p.z);
+  }
   void put_bytes(const void* data, size_t n) { put(std::string_view(static_cast<const char*>(data), n)); }
   void finish();  // flushes to the FILE*; throws Error(WriteFailed)
   const std::string& path() const { return path_; }
