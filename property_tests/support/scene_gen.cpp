@@ -103,12 +103,17 @@ rc::Gen<Shape> gen_shape() {
             Shape sh;
             sh.mesh = examples::icosphere({}, 1.0, s);
             sh.feature = 0.3;
-            // Radius function: a deterministic pseudo-random value per vertex in [0.3, 0.5] (star-shaped).
+            // Radius function: smooth, in [0.3, 0.5] (star-shaped), with phases from the seed. An independent random
+            // radius per vertex made spikes and fins thinner than any cell, so the feature bound below was false
+            // (a campaign found I-IFACE failing on such a fin at every level).
             uint64_t x = static_cast<uint64_t>(seed) * 0x9E3779B97F4A7C15ULL + 1;
-            for (Vec3& p : sh.mesh.vertices) {
+            double phase[3];
+            for (double& ph : phase) {
               x ^= x << 13, x ^= x >> 7, x ^= x << 17;
-              p = (0.3 + 0.2 * static_cast<double>(x % 1000) / 999.0) * p;
+              ph = 6.283185307179586 * static_cast<double>(x % 1000) / 1000.0;
             }
+            for (Vec3& p : sh.mesh.vertices)
+              p = (0.4 + (std::sin(2 * p.x + phase[0]) + std::sin(2 * p.y + phase[1]) + std::sin(2 * p.z + phase[2])) / 30) * p;
             sh.description = "star-shaped icosphere subdiv " + std::to_string(s) + ", radius seed " + std::to_string(seed);
             return sh;
           },
