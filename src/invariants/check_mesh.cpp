@@ -71,8 +71,14 @@ CheckMeshResult check_mesh(const HexMesh& mesh, const SurfaceExpectation* surfac
   inv.push_back(check_jacobians(mesh));
   inv.push_back(check_duplicate_vertices(mesh));
   inv.push_back(check_unreferenced_vertices(mesh));
-  inv.push_back(check_conformity(mesh, result.bounds));
-  inv.push_back(check_volume(mesh, result.bounds, 1e-9));
+  // A box domain (hexref's own meshes, with hanging nodes) or any other closed domain (other meshers' output).
+  if (!mesh.hanging.empty() || boundary_on_box(mesh, result.bounds)) {
+    inv.push_back(check_conformity(mesh, result.bounds));
+    inv.push_back(check_volume(mesh, result.bounds, 1e-9));
+  } else {
+    inv.push_back(check_closed_boundary(mesh));
+    inv.push_back(check_volume_enclosed(mesh, 1e-9));
+  }
   if (!mesh.hanging.empty()) inv.push_back(check_hanging_nodes(mesh, 1e-9));
   if (!surfaces) return result;
 

@@ -27,6 +27,13 @@ InvariantReport check_volume(const HexMesh& mesh, const Box3& domain, double rel
 InvariantReport check_regions(const HexMesh& mesh, int objects);  // I-LAB: one region per hex, in range
 InvariantReport check_hanging_nodes(const HexMesh& mesh, double relative_tolerance);  // I-HANG
 
+// For meshes whose domain is not a box (another mesher's sphere, say): I-CONF as "faces shared by at most two
+// hexes, and the faces used once form a closed oriented surface", I-VOL against the volume that surface encloses
+// (exact in real arithmetic for bilinear faces; floating point). Hanging nodes are not considered here.
+bool boundary_on_box(const HexMesh& mesh, const Box3& box);  // every face used once lies in a face of the box
+InvariantReport check_closed_boundary(const HexMesh& mesh);
+InvariantReport check_volume_enclosed(const HexMesh& mesh, double relative_tolerance);
+
 struct InterfaceTopology {
   int object = 0;  // 0-based
   int64_t vertices = 0, edges = 0, faces = 0;
