@@ -118,7 +118,7 @@ class MeshAssembler {
   // sign). Snapping one corner of a face that would make a bridge in both its cells removes the ambiguity.
   // Only corners whose every cell is a leaf at the leaf level are snapped, so that no coarse cell ever
   // becomes a cut cell and every new cut face has a neighbour of the same level.
-  bool snap_corner(LatticeIndex p, int inner, int outer) {
+  bool snap_corner(LatticeIndex p, int inner, int outer, bool require_simple) {
     const CornerData& d = corners_.at(p);
     if (!(d.distance <= options_.snap_band) || snapped_.find(Lattice::key(p)) != nullptr) return false;  // once per corner
     const uint32_t n = lattice_.n();
@@ -136,9 +136,79 @@ class MeshAssembler {
     }
     const int now = region_at(p);
     if (now != inner && now != outer) return false;
+    if (require_simple && !simple_point(p, now)) return false;
     snapped_[Lattice::key(p)] = now == inner ? outer : inner;
     ++stats_.snapped_corners;
     return true;
+  }
+
+  // Digital topology (Bertrand & Malandain): moving p out of its region keeps the topology of both sides iff p
+  // is a simple point. The cut cells' face decisions follow neither fixed adjacency pair, so p must be simple for
+  // (26, 6) and for (6, 26), judged on its 26 neighbours one leaf cell away (all leaf corners: checked by the
+  // caller). Without this test a snap could close a torus's hole (found by a property campaign).
+  bool simple_point(LatticeIndex p, int region) const {
+    const int64_t s = int64_t(1) << (lattice_.levels() - tree_.leaf_level());
+    std::array<bool, 27> in{};  // index (dx+1) + 3 (dy+1) + 9 (dz+1)
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int64_t q[3] = {p.i + dx * s, p.j + dy * s, p.k + dz * s};
+          const int id = (dx + 1) + 3 * (dy + 1) + 9 * (dz + 1);
+          if (q[0] < 0 || q[1] < 0 || q[2] < 0 || q[0] > lattice_.n() || q[1] > lattice_.n() || q[2] > lattice_.n()) {
+            in[id] = false;  // outside the domain: the exterior side
+            continue;
+          }
+          in[id] = region_at({uint32_t(q[0]), uint32_t(q[1]), uint32_t(q[2])}) == region;
+        }
+    std::array<bool, 27> out;
+    for (int i = 0; i < 27; ++i) out[i] = !in[i];
+    return simple_26_6(in) && simple_26_6(out);
+  }
+
+  // T26(p, X) = 1 and T6(p, complement) = 1 in the 3x3x3 block around p (the centre excluded).
+  static bool simple_26_6(const std::array<bool, 27>& x) {
+    auto offset = [](int id, int axis) { return (axis == 0 ? id % 3 : axis == 1 ? (id / 3) % 3 : id / 9) - 1; };
+    auto adjacent = [&](int a, int b, bool six) {
+      int d = 0, m = 0;
+      for (int axis = 0; axis < 3; ++axis) {
+        const int e = std::abs(offset(a, axis) - offset(b, axis));
+        if (e > 1) return false;
+        d += e;
+        m = std::max(m, e);
+      }
+      return six ? d == 1 : m == 1;
+    };
+    auto components = [&](const std::array<bool, 27>& member, bool six, bool must_touch_centre) {
+      std::array<int, 27> label;
+      label.fill(-1);
+      int count = 0;
+      for (int start = 0; start < 27; ++start) {
+        if (start == 13 || !member[start] || label[start] >= 0) continue;
+        std::vector<int> stack{start};
+        label[start] = count;
+        bool touches = false;
+        while (!stack.empty()) {
+          const int a = stack.back();
+          stack.pop_back();
+          touches |= adjacent(a, 13, true);
+          for (int b = 0; b < 27; ++b)
+            if (b != 13 && member[b] && label[b] < 0 && adjacent(a, b, six)) {
+              label[b] = count;
+              stack.push_back(b);
+            }
+        }
+        if (!must_touch_centre || touches) ++count;
+      }
+      return count;
+    };
+    std::array<bool, 27> background, background18;
+    for (int i = 0; i < 27; ++i) {
+      background[i] = !x[i];
+      int nonzero = 0;
+      for (int axis = 0; axis < 3; ++axis) nonzero += offset(i, axis) != 0;
+      background18[i] = background[i] && nonzero <= 2;  // the 18-neighbourhood
+    }
+    return components(x, false, false) == 1 && components(background18, true, true) == 1;
   }
 
   // A cube face of a leaf, keyed by its smallest lattice corner and its normal axis (shared by both cells).
@@ -260,11 +330,16 @@ class MeshAssembler {
           const double da = corners_.at(c.corner[a]).distance, db = corners_.at(c.corner[b]).distance;
           return da != db ? da < db : a < b;
         });
-        for (int k : order)
-          if (snap_corner(c.corner[k], c.inner, c.outer)) {
-            snapped = true;
-            break;
-          }
+        // A topology-preserving (simple) corner first; only when none is, any: an inverted hex is worse than a
+        // changed interface, which I-IFACE reports.
+        for (const bool require_simple : {true, false}) {
+          for (int k : order)
+            if (snap_corner(c.corner[k], c.inner, c.outer, require_simple)) {
+              snapped = true;
+              break;
+            }
+          if (snapped) break;
+        }
       }
     }
     return snapped;
