@@ -1,3 +1,4 @@
+#include "exact/ray_crossing.h"
 #include "exact/ray_parity.h"
 
 #include <gtest/gtest.h>
@@ -107,20 +108,20 @@ TEST(RayParity, CrossingIsIndependentOfCornerOrder) {
   const Vec3 a{0, 0, 0}, b{0, 1, 0}, c{0, 0, 1};  // in the plane x = 0, normal +x
   for (Vec3 p : {Vec3{-1, 0.2, 0.2}, Vec3{-1, 0, 0}, Vec3{-1, 0.5, 0.5}, Vec3{0, 0.2, 0.2}, Vec3{1, 0.2, 0.2},
                  Vec3{-1, 0, 0.5}, Vec3{-1, 0.5, 0}}) {
-    const bool x = exact::perturbed_ray_crosses(a, b, c, p);
-    EXPECT_EQ(exact::perturbed_ray_crosses(b, c, a, p), x);
-    EXPECT_EQ(exact::perturbed_ray_crosses(c, a, b, p), x);
-    EXPECT_EQ(exact::perturbed_ray_crosses(a, c, b, p), x);
-    EXPECT_EQ(exact::perturbed_ray_crosses(c, b, a, p), x);
+    const bool x = exact::perturbed_ray_crosses_triangle(p, a, b, c);
+    EXPECT_EQ(exact::perturbed_ray_crosses_triangle(p, b, c, a), x);
+    EXPECT_EQ(exact::perturbed_ray_crosses_triangle(p, c, a, b), x);
+    EXPECT_EQ(exact::perturbed_ray_crosses_triangle(p, a, c, b), x);
+    EXPECT_EQ(exact::perturbed_ray_crosses_triangle(p, c, b, a), x);
   }
-  EXPECT_TRUE(exact::perturbed_ray_crosses(a, b, c, {-1, 0.2, 0.2}));
-  EXPECT_FALSE(exact::perturbed_ray_crosses(a, b, c, {1, 0.2, 0.2}));
+  EXPECT_TRUE(exact::perturbed_ray_crosses_triangle({-1, 0.2, 0.2}, a, b, c));
+  EXPECT_FALSE(exact::perturbed_ray_crosses_triangle({1, 0.2, 0.2}, a, b, c));
   // On the triangle: q = p + (e^3, ...) has moved past the plane x = 0.
-  EXPECT_FALSE(exact::perturbed_ray_crosses(a, b, c, {0, 0.2, 0.2}));
+  EXPECT_FALSE(exact::perturbed_ray_crosses_triangle({0, 0.2, 0.2}, a, b, c));
   // At the corner a: q = (.., e, e^2) is inside the projected triangle (y > 0, z > 0, y + z < 1).
-  EXPECT_TRUE(exact::perturbed_ray_crosses(a, b, c, {-1, 0, 0}));
+  EXPECT_TRUE(exact::perturbed_ray_crosses_triangle({-1, 0, 0}, a, b, c));
   // A triangle parallel to the ray is never crossed.
-  EXPECT_FALSE(exact::perturbed_ray_crosses({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 0.2, 0}));
+  EXPECT_FALSE(exact::perturbed_ray_crosses_triangle({-1, 0.2, 0}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}));
 }
 
 }  // namespace
