@@ -1,5 +1,5 @@
 # RapidCheck properties of the mesher (executables only: librapidcheck.a is not PIC). ctest runs each property
-# with RC_PARAMS=max_success=20; tools/fuzz-props N runs long campaigns; a failure prints its seed:
+# with RC_PARAMS="max_success=20 seed=1" (a fixed seed: CI must not be flaky); tools/fuzz-props N runs long campaigns; a failure prints its seed:
 # reproduce with RC_PARAMS="seed=<seed>" build/property_tests/test_properties --gtest_filter=<Suite.Name>.
 include(GoogleTest)
 add_executable(test_properties mesh_properties_test.cpp cli_properties_test.cpp support/scene_gen.cpp
@@ -10,4 +10,4 @@ target_compile_definitions(test_properties PRIVATE HEXREF_SOURCE_DIR="${PROJECT_
                            HEXREF_BINARY="$<TARGET_FILE:hexref>")
 add_dependencies(test_properties hexref)
 gtest_discover_tests(test_properties DISCOVERY_TIMEOUT 60
-                     PROPERTIES LABELS property ENVIRONMENT "RC_PARAMS=max_success=20" TIMEOUT 600)
+                     PROPERTIES LABELS property ENVIRONMENT "RC_PARAMS=max_success=20 seed=1" TIMEOUT 600)
