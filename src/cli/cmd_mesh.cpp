@@ -32,6 +32,8 @@ const std::vector<OptionSpec> kMeshOptions = {
     {"--split", true, "adaptive (default) | uniform"},
     {"--smooth", true, "centroid smoothing steps with the exact Jacobian gate (default 10; 0: none)"},
     {"--smooth-quality", true, "also undo moves leaving a hex below min(this, its scaled Jacobian before the step) (default 0.3; 0: positivity only, the paper)"},
+    {"--optimise", true, "sweeps of local optimisation of the hexes below --optimise-target after smoothing, exact gate (default 4; 0: none)"},
+    {"--optimise-target", true, "scaled Jacobian below which hexes are optimised (default 0.5)"},
     {"--features", false, "feature detection and crease rules (default)"},
     {"--no-features", false, "no feature detection: every interface vertex uses the surface rule"},
     {"--feature-angle", true, "degrees: normals further apart make a feature (default acos 0.9 = 25.84)"},
@@ -103,6 +105,11 @@ MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
   o.smooth.min_quality = args.number("--smooth-quality", 0.3);
   if (!(o.smooth.min_quality >= 0 && o.smooth.min_quality < 1))
     throw Error(ErrorKind::BadOption, "--smooth-quality must be in [0, 1)");
+  o.optimise.sweeps = args.integer("--optimise", 4);
+  if (o.optimise.sweeps < 0 || o.optimise.sweeps > 100) throw Error(ErrorKind::BadOption, "--optimise must be in [0, 100]");
+  o.optimise.target = args.number("--optimise-target", 0.5);
+  if (!(o.optimise.target > 0 && o.optimise.target <= 1))
+    throw Error(ErrorKind::BadOption, "--optimise-target must be in (0, 1]");
   if (args.has("--features") && args.has("--no-features"))
     throw Error(ErrorKind::BadOption, "give --features or --no-features, not both");
   o.features.enabled = !args.has("--no-features");
@@ -116,7 +123,8 @@ MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
   o.features.cos_corner = angle("--corner-angle", 0.7);
   if (args.has("--merge-angle")) throw Error(ErrorKind::BadOption, "--merge-angle: cell merging (S58-S60) is not built");
   parameters = {{"split", split}, {"check", check}, {"scaffold", "cuboid"}, {"smooth", o.smooth.steps},
-                {"smooth_quality", o.smooth.min_quality}, {"features", o.features.enabled},
+                {"smooth_quality", o.smooth.min_quality},
+                {"optimise", o.optimise.sweeps}, {"optimise_target", o.optimise.target}, {"features", o.features.enabled},
                 {"feature_cos", o.features.cos_sharp}, {"corner_cos", o.features.cos_corner},
                 {"cut_clamp", o.final_split.cut_clamp}, {"snap_factor", o.snap_factor},
                 {"split_tunnels", o.split_tunnels}, {"extra_levels", o.extra_levels},

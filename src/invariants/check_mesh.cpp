@@ -23,8 +23,9 @@ Box3 bounds_of(const std::vector<Vec3>& v) {
   return b;
 }
 
-// Faces between hexes of different regions, as quads.
-std::vector<std::array<uint32_t, 4>> interface_quads(const HexMesh& mesh) {
+// Faces between hexes of different regions, as quads; with `open_boundary_is_exterior` also the faces on the
+// mesh's boundary whose hex is not exterior (see check_interfaces).
+std::vector<std::array<uint32_t, 4>> interface_quads(const HexMesh& mesh, bool open_boundary_is_exterior) {
   std::map<std::array<uint32_t, 4>, std::pair<int64_t, std::array<uint32_t, 4>>> faces;
   std::vector<std::array<uint32_t, 4>> out;
   for (size_t e = 0; e < mesh.hexes.size(); ++e)
@@ -34,8 +35,12 @@ std::vector<std::array<uint32_t, 4>> interface_quads(const HexMesh& mesh) {
       k = c;
       std::sort(k.begin(), k.end());
       auto [it, fresh] = faces.emplace(k, std::make_pair(static_cast<int64_t>(e), c));
-      if (!fresh && mesh.region[it->second.first] != mesh.region[e]) out.push_back(c);
+      if (!fresh && it->second.first >= 0 && mesh.region[it->second.first] != mesh.region[e]) out.push_back(c);
+      if (!fresh) it->second.first = -1;  // seen twice: not on the boundary
     }
+  if (open_boundary_is_exterior)
+    for (const auto& [key, first] : faces)
+      if (first.first >= 0 && mesh.region[first.first] != 0) out.push_back(first.second);
   return out;
 }
 
@@ -72,7 +77,8 @@ CheckMeshResult check_mesh(const HexMesh& mesh, const SurfaceExpectation* surfac
   inv.push_back(check_duplicate_vertices(mesh));
   inv.push_back(check_unreferenced_vertices(mesh));
   // A box domain (hexref's own meshes, with hanging nodes) or any other closed domain (other meshers' output).
-  if (!mesh.hanging.empty() || boundary_on_box(mesh, result.bounds)) {
+  const bool box_domain = !mesh.hanging.empty() || boundary_on_box(mesh, result.bounds);
+  if (box_domain) {
     inv.push_back(check_conformity(mesh, result.bounds));
     inv.push_back(check_volume(mesh, result.bounds, 1e-9));
   } else {
@@ -85,7 +91,7 @@ CheckMeshResult check_mesh(const HexMesh& mesh, const SurfaceExpectation* surfac
   const int objects = static_cast<int>(surfaces->objects.size());
   inv.push_back(check_regions(mesh, objects));
   if (!inv.back().ok()) return result;
-  const auto quads = interface_quads(mesh);
+  const auto quads = interface_quads(mesh, !box_domain);
   result.tolerance = options.tolerance;
   if (result.tolerance <= 0)
     for (const auto& q : quads)
@@ -103,7 +109,7 @@ CheckMeshResult check_mesh(const HexMesh& mesh, const SurfaceExpectation* surfac
   for (int k = 0; k < objects; ++k) parent.push_back(index.parent_region(k + 1));
   inv.push_back(check_region_sides(mesh, index, result.tolerance));
   std::vector<InterfaceTopology> topology;
-  inv.push_back(check_interfaces(mesh, parent, surfaces->euler, topology));
+  inv.push_back(check_interfaces(mesh, parent, surfaces->euler, topology, !box_domain));
 
   // I-DIST: two-sided distance between the interfaces and the surfaces, within the tolerance.
   InvariantReport dist{"I-DIST", "interfaces and surfaces lie within the tolerance of each other (both ways)", 0, 0, {}};

@@ -107,7 +107,8 @@ InterfaceTopology analyse(int object, const std::vector<Quad>& quads, InvariantR
 }  // namespace
 
 InvariantReport check_interfaces(const HexMesh& mesh, const std::vector<int>& parent_region,
-                                 const std::vector<int64_t>& expected_euler, std::vector<InterfaceTopology>& topology) {
+                                 const std::vector<int64_t>& expected_euler, std::vector<InterfaceTopology>& topology,
+                                 bool open_boundary_is_exterior) {
   InvariantReport r{"I-IFACE", "each object's interface is a closed 2-manifold with the input's Euler characteristic", 0, 0, {}};
   const int objects = static_cast<int>(parent_region.size());
   std::vector<std::vector<Quad>> quads(objects);
@@ -115,9 +116,9 @@ InvariantReport check_interfaces(const HexMesh& mesh, const std::vector<int>& pa
     // A face seen by two or more hexes joins its first and last hex; the quad keeps its first hex's order.
     const FaceTable faces(mesh);
     faces.for_each_group([&](const FaceTable::Group& g) {
-      if (g.size() < 2) return;
+      if (g.size() < 2 && !open_boundary_is_exterior) return;
       const FaceTable::Entry& first = faces.entries()[g.begin];
-      const int a = mesh.region[first.hex()], b = mesh.region[faces.entries()[g.end - 1].hex()];
+      const int a = mesh.region[first.hex()], b = g.size() < 2 ? 0 : mesh.region[faces.entries()[g.end - 1].hex()];
       if (a == b) return;
       for (int obj = 0; obj < objects; ++obj) {
         const int inner = obj + 1, outer = parent_region[obj];

@@ -42,8 +42,11 @@ struct InterfaceTopology {
   bool manifold = true;
 };
 // I-IFACE: the quads between region object+1 and its parent region form a closed 2-manifold whose Euler
-// characteristic equals expected_euler[object].
+// characteristic equals expected_euler[object]. With `open_boundary_is_exterior` (a mesh whose domain is not a
+// box: another mesher's mesh of the objects alone) a face on the mesh's boundary separates its hex's region
+// from the exterior (region 0), so an object meshed without its surroundings still has its interface.
 InvariantReport check_interfaces(const HexMesh& mesh, const std::vector<int>& parent_region,
-                                 const std::vector<int64_t>& expected_euler, std::vector<InterfaceTopology>& topology);
+                                 const std::vector<int64_t>& expected_euler, std::vector<InterfaceTopology>& topology,
+                                 bool open_boundary_is_exterior = false);
 
 }  // namespace hexref

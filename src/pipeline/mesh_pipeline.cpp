@@ -188,8 +188,17 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
     const InterfaceSet iface = interface_quads(result.mesh, result.parent_region);
     const std::vector<FeatureTag> tags =
         detect_features(result.mesh, iface, surfaces, result.tolerance.rounded, options.features, result.features);
-    smooth_mesh(result.mesh, input.domain, iface, tags, surfaces, options.smooth, result.smoothing);
+    std::vector<FeatureCurves> curves;
+    if (options.features.enabled)
+      for (const SurfaceObject& o : input.objects)
+        curves.emplace_back(o.mesh, options.features.cos_sharp, 2 * result.tolerance.rounded);
+    smooth_mesh(result.mesh, input.domain, iface, tags, surfaces, options.smooth, result.smoothing, curves);
     clock.lap("smoothing");
+    if (options.optimise.sweeps > 0) {
+      say("optimisation");
+      optimise_worst_hexes(result.mesh, input.domain, iface, tags, surfaces, options.optimise, result.optimisation);
+      clock.lap("optimisation");
+    }
   }
 
   say("invariants");

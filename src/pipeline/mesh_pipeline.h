@@ -16,6 +16,7 @@
 #include "invariants/mesh_invariants.h"
 #include "quality/jacobian.h"
 #include "smooth/centroid_smoothing.h"
+#include "smooth/quality_optimisation.h"
 #include "subdivide/cell_tree.h"
 #include "subdivide/final_split.h"
 #include "subdivide/tolerance.h"
@@ -36,6 +37,7 @@ struct MeshOptions {
   double snap_factor = 1.0;  // corners within snap_factor * tolerance_rounded may be snapped (1: the BOUNDARY band)
   FeatureOptions features;  // S42-S45
   SmoothOptions smooth;      // S46-S57 (steps = 0: no smoothing)
+  OptimiseOptions optimise;  // S57+: local optimisation of the worst hexes after smoothing (sweeps = 0: off)
   CheckLevel check = CheckLevel::Cheap;
 };
 
@@ -70,6 +72,7 @@ struct MeshResult {
   FinalSplitStats final_split;
   FeatureStats features;
   SmoothStats smoothing;
+  OptimiseStats optimisation;
   JacobianSummary quality;  // of the output mesh (histogram included)
   std::vector<InvariantReport> invariants;
   std::vector<InterfaceTopology> interfaces;

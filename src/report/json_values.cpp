@@ -107,11 +107,17 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
                           {{"interface", sm.interface_vertices}, {"crease", sm.crease_vertices},
                            {"fixed_feature", sm.fixed_feature_vertices}, {"volume", sm.volume_vertices},
                            {"box", sm.box_vertices}, {"hanging", sm.hanging_vertices}}},
+                         {"feature_corners_snapped", sm.corners_snapped},
+                         {"feature_corner_snaps_refused", sm.corner_snaps_refused},
                          {"min_scaled_jacobian_before", sm.min_scaled_jacobian_before},
                          {"min_scaled_jacobian_after", sm.min_scaled_jacobian_after},
                          {"mean_scaled_jacobian_before", sm.mean_scaled_jacobian_before},
                          {"mean_scaled_jacobian_after", sm.mean_scaled_jacobian_after},
                          {"hanging_reset_inverted", sm.hanging_reset_inverted}};
+  const OptimiseStats& op = result.optimisation;
+  report["optimisation"] = {{"sweeps_performed", op.sweeps_performed}, {"vertices_visited", op.vertices_visited},
+                            {"moves_kept", op.moves_kept}, {"min_scaled_jacobian_before", op.min_scaled_jacobian_before},
+                            {"min_scaled_jacobian_after", op.min_scaled_jacobian_after}};
   nlohmann::json volumes = nlohmann::json::array();
   for (const auto& v : result.region_volumes)
     volumes.push_back({{"region", v.region}, {"mesh", v.mesh}, {"exact", v.exact},

@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <array>
 #include <functional>
+#include <map>
 
 #include "exact/point_triangle_distance.h"
 #include "octree/triangle_octree.h"
 #include "quality/jacobian.h"
+#include "smooth/surface_projection.h"
 
 namespace hexref {
 
@@ -47,8 +49,10 @@ Vec3 hanging_position(const std::vector<Vec3>& x, const HangingNode& h) {
 class Smoother {
  public:
   Smoother(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface, const std::vector<FeatureTag>& tags,
-           const SurfaceIndex& surfaces, const SmoothOptions& options, SmoothStats& stats)
-      : m_(mesh), domain_(domain), iface_(iface), tags_(tags), surfaces_(surfaces), options_(options), stats_(stats) {
+           const SurfaceIndex& surfaces, const SmoothOptions& options, SmoothStats& stats,
+           const std::vector<FeatureCurves>& curves)
+      : m_(mesh), domain_(domain), iface_(iface), tags_(tags), surfaces_(surfaces), options_(options), stats_(stats),
+        curves_(curves) {
     const size_t n = m_.vertices.size();
     v2h_ = build_csr(n, m_.hexes.size(), [&](size_t e, auto emit) {
       for (uint32_t v : m_.hexes[e]) emit(v);
@@ -68,6 +72,7 @@ class Smoother {
       stats_.hanging_reset_inverted = true;
       return;
     }
+    snap_feature_corners();
     std::vector<Vec3> next(n);
     std::vector<char> moved(n);
     std::vector<double> before_quality;
@@ -215,12 +220,7 @@ class Smoother {
   }
 
   Vec3 project(int object, const Vec3& p) const {
-    if (!options_.project || object < 0) return p;
-    const TriangleOctree& tree = surfaces_.octree(object);
-    const NearestResult r = tree.nearest(p);
-    if (r.triangle == UINT32_MAX) return p;
-    const std::array<Vec3, 3> c = tree.canonical_corners(r.triangle);  // independent of triangle numbering
-    return exact::closest_point(p, c[0], c[1], c[2]);
+    return options_.project ? project_onto_surface(surfaces_, object, p) : p;
   }
 
   Vec3 new_position(const std::vector<Vec3>& x, size_t v) const {
@@ -246,7 +246,11 @@ class Smoother {
       case Role::Crease: {
         const auto nb = crease_neighbours(static_cast<uint32_t>(v));
         const Vec3 p = 0.5 * (0.5 * (x[v] + x[nb[0]]) + 0.5 * (x[v] + x[nb[1]]));
-        return project(iface_.vertex_object[v], p);
+        const int object = iface_.vertex_object[v];
+        Vec3 on_curve;
+        if (options_.project && object < static_cast<int>(curves_.size()) && curves_[object].nearest_point(p, on_curve))
+          return on_curve;
+        return project(object, p);
       }
       case Role::BoxEdge: {
         const auto& nb = edge_nbrs_[v];
@@ -269,6 +273,40 @@ class Smoother {
       }
     }
     return x[v];
+  }
+
+  // S49 corners: each input feature corner takes the nearest corner-tagged vertex of its object (within the
+  // curves' radius; ties to the lower vertex id); a move is undone when a hex around it would invert (exact) or
+  // fall below min(its scaled Jacobian before, min_quality).
+  void snap_feature_corners() {
+    if (curves_.empty() || !options_.project || tags_.empty()) return;
+    std::map<std::pair<int, int64_t>, std::pair<double, uint32_t>> claim;  // (object, corner) -> (distance, vertex)
+    for (size_t v = 0; v < m_.vertices.size(); ++v) {
+      const int object = iface_.vertex_object[v];
+      if (role_[v] != Role::Fixed || object < 0 || object >= static_cast<int>(curves_.size()) ||
+          tags_[v] != FeatureTag::Corner)
+        continue;
+      const int64_t c = curves_[object].nearest_corner(m_.vertices[v]);
+      if (c < 0) continue;
+      const double d = norm(curves_[object].corners()[c] - m_.vertices[v]);
+      auto [it, fresh] = claim.try_emplace({object, c}, d, static_cast<uint32_t>(v));
+      if (!fresh && d < it->second.first) it->second = {d, static_cast<uint32_t>(v)};
+    }
+    for (const auto& [key, value] : claim) {
+      const uint32_t v = value.second;
+      const Vec3 old = m_.vertices[v];
+      const std::vector<uint32_t> around = hexes_around({v});
+      std::vector<double> before;
+      for (uint32_t e : around) before.push_back(scaled_jacobian(hex_points(m_, e)));
+      m_.vertices[v] = curves_[key.first].corners()[key.second];
+      bool ok = true;
+      for (size_t i = 0; i < around.size() && ok; ++i) {
+        const HexPoints x = hex_points(m_, around[i]);
+        ok = corners_positive_exact(x) && scaled_jacobian(x) >= std::min(before[i], options_.min_quality);
+      }
+      if (ok) ++stats_.corners_snapped;
+      else m_.vertices[v] = old, ++stats_.corner_snaps_refused;
+    }
   }
 
   // Re-sets every hanging node to its constraint; returns those whose position changed.
@@ -331,6 +369,7 @@ class Smoother {
   const SurfaceIndex& surfaces_;
   const SmoothOptions& options_;
   SmoothStats& stats_;
+  const std::vector<FeatureCurves>& curves_;
   Csr v2h_, v2b_;
   std::vector<std::pair<std::array<uint32_t, 4>, int>> box_quads_;
   std::vector<Role> role_;
@@ -344,11 +383,12 @@ class Smoother {
 }  // namespace
 
 void smooth_mesh(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface, const std::vector<FeatureTag>& tags,
-                 const SurfaceIndex& surfaces, const SmoothOptions& options, SmoothStats& stats) {
+                 const SurfaceIndex& surfaces, const SmoothOptions& options, SmoothStats& stats,
+                 const std::vector<FeatureCurves>& curves) {
   const JacobianSummary before = summarize_jacobians(mesh);
   stats.min_scaled_jacobian_before = before.min_scaled_jacobian;
   stats.mean_scaled_jacobian_before = before.mean_scaled_jacobian;
-  if (options.steps > 0) Smoother(mesh, domain, iface, tags, surfaces, options, stats).run();
+  if (options.steps > 0) Smoother(mesh, domain, iface, tags, surfaces, options, stats, curves).run();
   else stats.steps_requested = 0;
   const JacobianSummary after = summarize_jacobians(mesh);
   stats.min_scaled_jacobian_after = after.min_scaled_jacobian;

@@ -9,8 +9,11 @@
 //   interface vertex (S47, S52): the centroid of the centroids of its interface quads, projected onto the closest
 //     point of its object's surface (nearest triangle, floating), so the interface conforms;
 //   feature vertex (S49): an edge vertex with exactly 2 tagged interface-edge neighbours: the average of the two
-//     crease-edge midpoints, projected as above; an edge vertex with another count of tagged neighbours is
-//     smoothed as an interface vertex (the tagged band is no line there); a corner vertex is fixed;
+//     crease-edge midpoints, projected onto the nearest input feature segment within the curves' radius
+//     (features/feature_curves.h; onto the surface as above when there is none); an edge vertex with another
+//     count of tagged neighbours is smoothed as an interface vertex (the tagged band is no line there); a corner
+//     vertex is fixed, after one move before the first step: for each input feature corner, the nearest
+//     corner-tagged vertex of its object within the radius is put on it (gated like a step);
 //   volume vertex (S48): the average of the centroids of its hexes.
 // The gate (S56, `per vertex`): after a step, every hex around a changed vertex is checked exactly (orient3d on
 // the new doubles, all 8 corners). For each inverted hex every moved vertex it depends on (its own, and the
@@ -29,6 +32,7 @@
 #include <vector>
 
 #include "core/hex_mesh.h"
+#include "features/feature_curves.h"
 #include "features/feature_detection.h"
 #include "features/interface_quads.h"
 #include "octree/surface_index.h"
@@ -48,12 +52,15 @@ struct SmoothStats {
   int64_t gate_rounds = 0;
   int64_t interface_vertices = 0, crease_vertices = 0, fixed_feature_vertices = 0, volume_vertices = 0;
   int64_t box_vertices = 0, hanging_vertices = 0;
+  int64_t corners_snapped = 0, corner_snaps_refused = 0;  // feature-corner moves kept / undone by the gate
   double min_scaled_jacobian_before = 0, min_scaled_jacobian_after = 0;
   double mean_scaled_jacobian_before = 0, mean_scaled_jacobian_after = 0;
   bool hanging_reset_inverted = false;  // re-setting hanging nodes at the start inverted a hex: nothing was done
 };
 
+// curves: per object, the input's feature curves (empty: creases are projected onto the surface, corners stay).
 void smooth_mesh(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface, const std::vector<FeatureTag>& tags,
-                 const SurfaceIndex& surfaces, const SmoothOptions& options, SmoothStats& stats);
+                 const SurfaceIndex& surfaces, const SmoothOptions& options, SmoothStats& stats,
+                 const std::vector<FeatureCurves>& curves = {});
 
 }  // namespace hexref

@@ -35,6 +35,29 @@ TEST(CheckGmsh, AllHexSphereWithSecondOrderLinearPasses) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
 }
 
+// With the surface: the mesh's boundary is the sphere's interface (the domain is the object alone), so the
+// regions, the interface topology (a sphere: Euler 2) and the two-sided distance are checked too.
+TEST(CheckGmsh, AllHexSphereAgainstItsSurfacePasses) {
+  if (!have_gmsh()) GTEST_SKIP() << "gmsh is not installed";
+  const auto dir = testing::scratch_dir("gmsh-surface");
+  const std::string mesh = gmsh_sphere(dir, true);
+  const auto r = testing::run_hexref({"check", mesh, "--surface", (dir / "s.stl").string()});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("I-IFACE  ok"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("I-DIST   ok"), std::string::npos) << r.output;
+}
+
+// The same mesh against a sphere moved by a third of its radius: the distance check must fail.
+TEST(CheckGmsh, AllHexSphereAgainstAMovedSurfaceFails) {
+  if (!have_gmsh()) GTEST_SKIP() << "gmsh is not installed";
+  const auto dir = testing::scratch_dir("gmsh-moved");
+  const std::string mesh = gmsh_sphere(dir, true);
+  write_surface((dir / "moved.stl").string(), examples::icosphere({0.35, 0.021, 0.007}, 1.0, 3));
+  const auto r = testing::run_hexref({"check", mesh, "--surface", (dir / "moved.stl").string()});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("I-DIST   FAILED"), std::string::npos) << r.output;
+}
+
 TEST(CheckGmsh, AllHexSphereWithoutItIsCaughtInverted) {
   if (!have_gmsh()) GTEST_SKIP() << "gmsh is not installed";
   const auto dir = testing::scratch_dir("gmsh-bad");

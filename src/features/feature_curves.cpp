@@ -1,0 +1,119 @@
+#include "features/feature_curves.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "input/edge_table.h"
+
+namespace hexref {
+
+namespace {
+
+Vec3 unit_normal(const SurfaceMesh& s, uint32_t t) {
+  const Tri& tri = s.triangles[t];
+  const Vec3 c = cross(s.vertices[tri[1]] - s.vertices[tri[0]], s.vertices[tri[2]] - s.vertices[tri[0]]);
+  const double l = norm(c);
+  return l > 0 ? (1.0 / l) * c : Vec3{};
+}
+
+bool segment_less(const FeatureSegment& s, const FeatureSegment& t) {
+  if (!(s.a == t.a)) return lex_less(s.a, t.a);
+  return lex_less(s.b, t.b);
+}
+
+}  // namespace
+
+Vec3 closest_point_on_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 d = b - a;
+  const double l2 = dot(d, d);
+  if (!(l2 > 0)) return a;
+  const double t = std::clamp(dot(p - a, d) / l2, 0.0, 1.0);
+  return a + t * d;
+}
+
+FeatureCurves::FeatureCurves(const SurfaceMesh& surface, double cos_sharp, double radius) : radius_(radius) {
+  const EdgeTable edges = build_edge_table(surface);
+  std::vector<int> sharp_degree(surface.vertices.size(), 0);
+  for (size_t g = 0; g < edges.edge_count(); ++g) {
+    if (edges.uses_of(g) != 2) continue;  // validated input: every edge has two triangles
+    const EdgeUse& u = edges.use(g, 0);
+    const Vec3 n1 = unit_normal(surface, u.triangle), n2 = unit_normal(surface, edges.use(g, 1).triangle);
+    // Consistently oriented neighbours: their normals' dot is the cosine of the dihedral's supplement.
+    if (!(dot(n1, n2) < cos_sharp)) continue;
+    Vec3 a = surface.vertices[u.lo], b = surface.vertices[u.hi];
+    if (lex_less(b, a)) std::swap(a, b);
+    segments_.push_back({a, b});
+    ++sharp_degree[u.lo];
+    ++sharp_degree[u.hi];
+  }
+  std::sort(segments_.begin(), segments_.end(), segment_less);  // independent of vertex and triangle numbering
+  for (size_t v = 0; v < surface.vertices.size(); ++v)
+    if (sharp_degree[v] > 0 && sharp_degree[v] != 2) corners_.push_back(surface.vertices[v]);
+  std::sort(corners_.begin(), corners_.end(), lex_less);
+  if (!(radius_ > 0)) return;
+  for (uint32_t i = 0; i < segments_.size(); ++i) {
+    // Every cell the segment's bounding box meets (cells have the radius as side, so a query visits 27).
+    const auto lo = cell_of(Vec3{std::min(segments_[i].a.x, segments_[i].b.x), std::min(segments_[i].a.y, segments_[i].b.y),
+                                 std::min(segments_[i].a.z, segments_[i].b.z)});
+    const auto hi = cell_of(Vec3{std::max(segments_[i].a.x, segments_[i].b.x), std::max(segments_[i].a.y, segments_[i].b.y),
+                                 std::max(segments_[i].a.z, segments_[i].b.z)});
+    if ((hi[0] - lo[0] + 1) * (hi[1] - lo[1] + 1) * (hi[2] - lo[2] + 1) > 4096) continue;  // far longer than the radius
+    for (int64_t x = lo[0]; x <= hi[0]; ++x)
+      for (int64_t y = lo[1]; y <= hi[1]; ++y)
+        for (int64_t z = lo[2]; z <= hi[2]; ++z) segment_cells_[cell_key(x, y, z)].push_back(i);
+  }
+  for (uint32_t i = 0; i < corners_.size(); ++i) {
+    const auto c = cell_of(corners_[i]);
+    corner_cells_[cell_key(c[0], c[1], c[2])].push_back(i);
+  }
+}
+
+std::array<int64_t, 3> FeatureCurves::cell_of(const Vec3& p) const {
+  return {static_cast<int64_t>(std::floor(p.x / radius_)), static_cast<int64_t>(std::floor(p.y / radius_)),
+          static_cast<int64_t>(std::floor(p.z / radius_))};
+}
+
+int64_t FeatureCurves::cell_key(int64_t i, int64_t j, int64_t k) const {
+  constexpr int64_t kSpan = int64_t(1) << 20;  // cells per axis before keys wrap (a wrap only adds candidates)
+  auto w = [&](int64_t x) { return ((x % kSpan) + kSpan) % kSpan; };
+  return (w(i) << 40) | (w(j) << 20) | w(k);
+}
+
+bool FeatureCurves::nearest_point(const Vec3& p, Vec3& out) const {
+  if (!(radius_ > 0)) return false;
+  const auto c = cell_of(p);
+  double best = radius_ * radius_;
+  uint32_t best_index = UINT32_MAX;
+  for (int64_t dx = -1; dx <= 1; ++dx)
+    for (int64_t dy = -1; dy <= 1; ++dy)
+      for (int64_t dz = -1; dz <= 1; ++dz) {
+        const auto it = segment_cells_.find(cell_key(c[0] + dx, c[1] + dy, c[2] + dz));
+        if (it == segment_cells_.end()) continue;
+        for (uint32_t i : it->second) {
+          const Vec3 q = closest_point_on_segment(p, segments_[i].a, segments_[i].b);
+          const double d = dot(q - p, q - p);
+          if (d < best || (d == best && i < best_index)) best = d, best_index = i, out = q;
+        }
+      }
+  return best_index != UINT32_MAX;
+}
+
+int64_t FeatureCurves::nearest_corner(const Vec3& p) const {
+  if (!(radius_ > 0)) return -1;
+  const auto c = cell_of(p);
+  double best = radius_ * radius_;
+  uint32_t best_index = UINT32_MAX;
+  for (int64_t dx = -1; dx <= 1; ++dx)
+    for (int64_t dy = -1; dy <= 1; ++dy)
+      for (int64_t dz = -1; dz <= 1; ++dz) {
+        const auto it = corner_cells_.find(cell_key(c[0] + dx, c[1] + dy, c[2] + dz));
+        if (it == corner_cells_.end()) continue;
+        for (uint32_t i : it->second) {
+          const double d = dot(corners_[i] - p, corners_[i] - p);
+          if (d < best || (d == best && i < best_index)) best = d, best_index = i;
+        }
+      }
+  return best_index == UINT32_MAX ? -1 : int64_t(best_index);
+}
+
+}  // namespace hexref

@@ -1,0 +1,194 @@
+#include "smooth/quality_optimisation.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "quality/jacobian.h"
+#include "smooth/surface_projection.h"
+
+namespace hexref {
+
+namespace {
+
+constexpr int32_t kStays = -2, kVolume = -1;  // otherwise: the 0-based object of a movable interface vertex
+
+class Optimiser {
+ public:
+  Optimiser(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface, const std::vector<FeatureTag>& tags,
+            const SurfaceIndex& surfaces, const OptimiseOptions& options, OptimiseStats& stats)
+      : m_(mesh), surfaces_(surfaces), options_(options), stats_(stats) {
+    build_vertex_hexes();
+    classify(domain, iface, tags);
+  }
+
+  // Gauss-Seidel: worst hex first (then hex index), its vertices in id order, each vertex once per sweep.
+  void run() {
+    std::vector<double> q(m_.hexes.size());
+    for (int sweep = 0; sweep < options_.sweeps; ++sweep) {
+      tbb::parallel_for(size_t(0), m_.hexes.size(), [&](size_t e) { q[e] = scaled_jacobian(hex_points(m_, e)); });
+      std::vector<std::pair<double, uint32_t>> worst;
+      for (size_t e = 0; e < q.size(); ++e)
+        if (q[e] < options_.target) worst.push_back({q[e], static_cast<uint32_t>(e)});
+      if (worst.empty()) break;
+      std::sort(worst.begin(), worst.end());
+      ++stats_.sweeps_performed;
+      std::vector<char> visited(m_.vertices.size(), 0);
+      int64_t kept = 0;
+      for (const auto& [quality, e] : worst) {
+        std::array<uint32_t, 8> corners = m_.hexes[e];
+        std::sort(corners.begin(), corners.end());
+        for (uint32_t v : corners) {
+          if (role_[v] == kStays || visited[v]) continue;
+          visited[v] = 1;
+          if (local_min(v, m_.vertices[v]) >= options_.target) continue;  // earlier moves already lifted its hexes
+          ++stats_.vertices_visited;
+          kept += improve(v);
+        }
+      }
+      stats_.moves_kept += kept;
+      if (kept == 0) break;
+    }
+  }
+
+ private:
+  void build_vertex_hexes() {
+    const size_t n = m_.vertices.size();
+    start_.assign(n + 1, 0);
+    for (const Hex& h : m_.hexes)
+      for (uint32_t v : h) ++start_[v + 1];
+    for (size_t v = 0; v < n; ++v) start_[v + 1] += start_[v];
+    items_.resize(start_.back());
+    std::vector<uint32_t> fill(start_.begin(), start_.end() - 1);
+    for (size_t e = 0; e < m_.hexes.size(); ++e)
+      for (uint32_t v : m_.hexes[e]) items_[fill[v]++] = static_cast<uint32_t>(e);
+  }
+
+  void classify(const Box3& domain, const InterfaceSet& iface, const std::vector<FeatureTag>& tags) {
+    const size_t n = m_.vertices.size();
+    role_.assign(n, kVolume);
+    for (const HangingNode& h : m_.hanging) {
+      role_[h.vertex] = kStays;
+      for (int k = 0; k < h.kind; ++k) role_[h.masters[k]] = kStays;
+    }
+    for (size_t v = 0; v < n; ++v) {
+      if (start_[v] == start_[v + 1]) role_[v] = kStays;
+      const Vec3& p = m_.vertices[v];
+      for (int a = 0; a < 3; ++a)
+        if (p[a] == domain.lo[a] || p[a] == domain.hi[a]) role_[v] = kStays;
+      if (role_[v] == kStays || iface.vertex_object[v] < 0) continue;
+      const bool smooth = tags.empty() || tags[v] == FeatureTag::Smooth;
+      role_[v] = smooth ? iface.vertex_object[v] : kStays;
+    }
+  }
+
+  // The smallest scaled Jacobian of the hexes around v with v at p (which = the hex attaining it).
+  double local_min(uint32_t v, const Vec3& p, uint32_t* which = nullptr) const {
+    double worst = 2;
+    for (uint32_t i = start_[v]; i < start_[v + 1]; ++i) {
+      HexPoints x = hex_points(m_, items_[i]);
+      for (int k = 0; k < 8; ++k)
+        if (m_.hexes[items_[i]][k] == v) x[k] = p;
+      const double s = scaled_jacobian(x);
+      if (s < worst) {
+        worst = s;
+        if (which) *which = items_[i];
+      }
+    }
+    return worst;
+  }
+
+  double hex_quality_with(uint32_t e, uint32_t v, const Vec3& p) const {
+    HexPoints x = hex_points(m_, e);
+    for (int k = 0; k < 8; ++k)
+      if (m_.hexes[e][k] == v) x[k] = p;
+    return scaled_jacobian(x);
+  }
+
+  double mean_edge_length(uint32_t v) const {
+    double sum = 0;
+    int count = 0;
+    for (uint32_t i = start_[v]; i < start_[v + 1]; ++i) {
+      const Hex& h = m_.hexes[items_[i]];
+      for (const auto& edge : kHexEdges)
+        if (h[edge[0]] == v || h[edge[1]] == v) sum += norm(m_.vertices[h[edge[0]]] - m_.vertices[h[edge[1]]]), ++count;
+    }
+    return count ? sum / count : 0;
+  }
+
+  bool incident_hexes_positive(uint32_t v) const {
+    for (uint32_t i = start_[v]; i < start_[v + 1]; ++i)
+      if (!corners_positive_exact(hex_points(m_, items_[i]))) return false;
+    return true;
+  }
+
+  Vec3 place(uint32_t v, const Vec3& p) const {
+    return role_[v] >= 0 ? project_onto_surface(surfaces_, role_[v], p) : p;
+  }
+
+  // The best pattern-search position for v (largest step first; the first step length with an improving
+  // direction is taken) and its gain in the minimum scaled Jacobian of v's hexes (0: no improving move).
+  double best_move(uint32_t v, Vec3& out) const {
+    const Vec3 start = m_.vertices[v];
+    out = start;
+    uint32_t worst_hex = 0;
+    const double f0 = local_min(v, start, &worst_hex);
+    const double h = mean_edge_length(v);
+    if (!(h > 0)) return 0;
+    std::vector<Vec3> directions = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    Vec3 gradient;
+    const double eps = 1e-4 * h;
+    for (int a = 0; a < 3; ++a) {
+      Vec3 d;
+      d[a] = eps;
+      gradient[a] = (hex_quality_with(worst_hex, v, start + d) - hex_quality_with(worst_hex, v, start - d)) / (2 * eps);
+    }
+    if (norm(gradient) > 0) directions.push_back((1.0 / norm(gradient)) * gradient);
+    double best = f0;
+    for (double step = 0.25 * h; step >= h / 32 && !(best > f0); step *= 0.5)
+      for (const Vec3& d : directions) {
+        const Vec3 p = place(v, start + step * d);
+        const double f = local_min(v, p);
+        if (f > best) best = f, out = p;
+      }
+    return best > f0 ? best - f0 : 0;
+  }
+
+  // Moves v to its best position when that raises the minimum of its hexes and keeps them positive (exact).
+  int improve(uint32_t v) {
+    const Vec3 start = m_.vertices[v];
+    Vec3 p;
+    if (!(best_move(v, p) > 0)) return 0;
+    m_.vertices[v] = p;
+    if (incident_hexes_positive(v)) return 1;
+    m_.vertices[v] = start;
+    return 0;
+  }
+
+  HexMesh& m_;
+  const SurfaceIndex& surfaces_;
+  const OptimiseOptions& options_;
+  OptimiseStats& stats_;
+  std::vector<uint32_t> start_, items_;  // CSR: the hexes around each vertex
+  std::vector<int32_t> role_;
+};
+
+double minimum_scaled_jacobian(const HexMesh& mesh) {
+  std::vector<double> q(mesh.hexes.size());
+  tbb::parallel_for(size_t(0), mesh.hexes.size(), [&](size_t e) { q[e] = scaled_jacobian(hex_points(mesh, e)); });
+  return q.empty() ? 1.0 : *std::min_element(q.begin(), q.end());
+}
+
+}  // namespace
+
+void optimise_worst_hexes(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface,
+                          const std::vector<FeatureTag>& tags, const SurfaceIndex& surfaces, const OptimiseOptions& options,
+                          OptimiseStats& stats) {
+  stats.min_scaled_jacobian_before = minimum_scaled_jacobian(mesh);
+  if (options.sweeps > 0) Optimiser(mesh, domain, iface, tags, surfaces, options, stats).run();
+  stats.min_scaled_jacobian_after = minimum_scaled_jacobian(mesh);
+}
+
+}  // namespace hexref

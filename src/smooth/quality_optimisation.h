@@ -1,0 +1,49 @@
+// Local optimisation of the worst hexes after centroid smoothing (paper S57: "a goal, not a method"; beyond the
+// paper, spec/smoothing.md).
+//
+// The centroid rules raise the mean quality but cannot open the corners that limit the minimum (a cut point on a
+// cell edge that meets the surface at a grazing angle, or a clamped cut). This stage moves one vertex at a time
+// (Gauss-Seidel: the hexes below the target, worst first, then hex index; their vertices in id order, each once a
+// sweep) to raise the minimum scaled Jacobian of the hexes around it: a pattern search over the 6 axis directions
+// and the numerical gradient of the worst incident hex, with steps of 1/4 down to 1/32 of the vertex's mean edge
+// length (the first step length with an improving direction is taken). A move is kept only when the minimum over
+// the incident hexes strictly rises and every incident hex keeps all 8 corner determinants positive, decided
+// exactly (orient3d on the new doubles). So the mesh's minimum scaled Jacobian never decreases and no hex
+// inverts, by construction. (A Jacobi variant, independent sets of winning moves, was measured: order-free, but
+// fandisk level 6 stopped at 0.224 against 0.309 and took twice as long.)
+//
+// Which vertices move: volume vertices freely; smooth interface vertices (tag Smooth) are projected back onto their
+// object's surface after the move (the interface keeps conforming); domain-box vertices, tagged feature vertices,
+// hanging nodes and their masters stay where they are (so I-VOL, the features and I-HANG are untouched).
+//
+// Arithmetic: positions and the objective in floating point; the positivity gate exact. Deterministic and
+// independent of the thread count (sequential over a sorted list), but the order follows hex and vertex numbers,
+// so an input with its axes swapped gets the mirrored combinatorics with slightly different positions.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/hex_mesh.h"
+#include "features/feature_detection.h"
+#include "features/interface_quads.h"
+#include "octree/surface_index.h"
+
+namespace hexref {
+
+struct OptimiseOptions {
+  int sweeps = 4;        // passes over the work list (0: off)
+  double target = 0.5;   // hexes with a scaled Jacobian below this are worked on
+};
+
+struct OptimiseStats {
+  int sweeps_performed = 0;
+  int64_t vertices_visited = 0;
+  int64_t moves_kept = 0;
+  double min_scaled_jacobian_before = 0, min_scaled_jacobian_after = 0;
+};
+
+void optimise_worst_hexes(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface,
+                          const std::vector<FeatureTag>& tags, const SurfaceIndex& surfaces, const OptimiseOptions& options,
+                          OptimiseStats& stats);
+
+}  // namespace hexref
