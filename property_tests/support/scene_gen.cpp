@@ -260,7 +260,10 @@ Meshed mesh_scene(const Scene& scene, CheckLevel check, const Box3* domain, int 
   const PipelineInput pin = make_pipeline_input(m.input, domain ? *domain : default_domain(m.input));
   MeshOptions o;
   if (smooth_steps >= 0) o.smooth.steps = smooth_steps;
-  if (smooth_steps == 0) o.optimise.sweeps = 0;  // no position post-processing at all (the order-dependent optimiser)
+  if (smooth_steps == 0) {  // no position post-processing at all (feature capture and the optimiser depend on order)
+    o.optimise.sweeps = 0;
+    o.features.capture = false;
+  }
   o.levels = effective_levels(scene, pin.domain.longest_side());
   o.split = scene.split;
   o.check = check;

@@ -60,7 +60,7 @@ struct Meshed {
   LoadedInput input;
   MeshResult result;
 };
-// smooth_steps < 0: the pipeline's default; 0: neither smoothing nor the local optimisation.
+// smooth_steps < 0: the pipeline's default; 0: no smoothing, feature capture or local optimisation.
 Meshed mesh_scene(const Scene& scene, CheckLevel check, const Box3* domain = nullptr, int smooth_steps = -1);
 Box3 default_domain(const LoadedInput& input);
 // A cube on the 2^-4 grid with a power-of-two side containing the default domain: its cells are dyadic.

@@ -35,6 +35,7 @@ const std::vector<OptionSpec> kMeshOptions = {
     {"--optimise", true, "sweeps of local optimisation of the hexes below --optimise-target after smoothing, exact gate (default 4; 0: none)"},
     {"--optimise-target", true, "scaled Jacobian below which hexes are optimised (default 0.5)"},
     {"--features", false, "feature detection and crease rules (default)"},
+    {"--no-feature-capture", false, "keep the per-vertex tags; do not put interface edge chains on the input's creases"},
     {"--no-features", false, "no feature detection: every interface vertex uses the surface rule"},
     {"--feature-angle", true, "degrees: normals further apart make a feature (default acos 0.9 = 25.84)"},
     {"--corner-angle", true, "degrees: a feature is a corner when a normal is within this of the crease axis (default acos 0.7 = 45.57)"},
@@ -113,6 +114,7 @@ MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
   if (args.has("--features") && args.has("--no-features"))
     throw Error(ErrorKind::BadOption, "give --features or --no-features, not both");
   o.features.enabled = !args.has("--no-features");
+  o.features.capture = !args.has("--no-feature-capture");
   auto angle = [&](const char* name, double fallback_cos) {
     if (!args.has(name)) return fallback_cos;
     const double deg = args.number(name, 0);
@@ -124,7 +126,7 @@ MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
   if (args.has("--merge-angle")) throw Error(ErrorKind::BadOption, "--merge-angle: cell merging (S58-S60) is not built");
   parameters = {{"split", split}, {"check", check}, {"scaffold", "cuboid"}, {"smooth", o.smooth.steps},
                 {"smooth_quality", o.smooth.min_quality},
-                {"optimise", o.optimise.sweeps}, {"optimise_target", o.optimise.target}, {"features", o.features.enabled},
+                {"optimise", o.optimise.sweeps}, {"optimise_target", o.optimise.target}, {"features", o.features.enabled}, {"feature_capture", o.features.capture},
                 {"feature_cos", o.features.cos_sharp}, {"corner_cos", o.features.cos_corner},
                 {"cut_clamp", o.final_split.cut_clamp}, {"snap_factor", o.snap_factor},
                 {"split_tunnels", o.split_tunnels}, {"extra_levels", o.extra_levels},

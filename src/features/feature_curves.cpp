@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "input/edge_table.h"
 
@@ -47,6 +48,7 @@ FeatureCurves::FeatureCurves(const SurfaceMesh& surface, double cos_sharp, doubl
     ++sharp_degree[u.hi];
   }
   std::sort(segments_.begin(), segments_.end(), segment_less);  // independent of vertex and triangle numbering
+  build_chains(surface, edges, cos_sharp, sharp_degree);
   for (size_t v = 0; v < surface.vertices.size(); ++v)
     if (sharp_degree[v] > 0 && sharp_degree[v] != 2) corners_.push_back(surface.vertices[v]);
   std::sort(corners_.begin(), corners_.end(), lex_less);
@@ -66,6 +68,51 @@ FeatureCurves::FeatureCurves(const SurfaceMesh& surface, double cos_sharp, doubl
     const auto c = cell_of(corners_[i]);
     corner_cells_[cell_key(c[0], c[1], c[2])].push_back(i);
   }
+}
+
+// Walks the sharp edges from each corner to the next corner; what is left are closed creases.
+void FeatureCurves::build_chains(const SurfaceMesh& surface, const EdgeTable& edges, double cos_sharp,
+                                 const std::vector<int>& sharp_degree) {
+  std::vector<std::vector<uint32_t>> next(surface.vertices.size());
+  for (size_t g = 0; g < edges.edge_count(); ++g) {
+    if (edges.uses_of(g) != 2) continue;
+    const EdgeUse& u = edges.use(g, 0);
+    if (!(dot(unit_normal(surface, u.triangle), unit_normal(surface, edges.use(g, 1).triangle)) < cos_sharp)) continue;
+    next[u.lo].push_back(u.hi);
+    next[u.hi].push_back(u.lo);
+  }
+  std::set<std::pair<uint32_t, uint32_t>> used;
+  auto walk = [&](uint32_t from, uint32_t to) {
+    std::vector<Vec3> chain{surface.vertices[from]};
+    uint32_t prev = from, cur = to;
+    used.insert({std::min(from, to), std::max(from, to)});
+    for (;;) {
+      chain.push_back(surface.vertices[cur]);
+      if (sharp_degree[cur] != 2 || cur == from) break;
+      const uint32_t n = next[cur][0] == prev ? next[cur][1] : next[cur][0];
+      if (used.count({std::min(cur, n), std::max(cur, n)})) break;
+      used.insert({std::min(cur, n), std::max(cur, n)});
+      prev = cur;
+      cur = n;
+    }
+    if (lex_less(chain.back(), chain.front())) std::reverse(chain.begin(), chain.end());
+    chains_.push_back(std::move(chain));
+  };
+  // Start at vertices in position order, so the chains do not depend on vertex numbering.
+  std::vector<uint32_t> order;
+  for (uint32_t v = 0; v < surface.vertices.size(); ++v)
+    if (sharp_degree[v] > 0) order.push_back(v);
+  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return lex_less(surface.vertices[a], surface.vertices[b]); });
+  for (uint32_t v : order)
+    if (sharp_degree[v] != 2)
+      for (uint32_t n : next[v])
+        if (!used.count({std::min(v, n), std::max(v, n)})) walk(v, n);
+  for (uint32_t v : order)
+    for (uint32_t n : next[v])
+      if (!used.count({std::min(v, n), std::max(v, n)})) walk(v, n);
+  std::sort(chains_.begin(), chains_.end(), [](const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+    return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(), lex_less);
+  });
 }
 
 std::array<int64_t, 3> FeatureCurves::cell_of(const Vec3& p) const {

@@ -21,6 +21,8 @@
 
 namespace hexref {
 
+struct EdgeTable;
+
 struct FeatureSegment {
   Vec3 a, b;
 };
@@ -31,6 +33,8 @@ class FeatureCurves {
   FeatureCurves(const SurfaceMesh& surface, double cos_sharp, double radius);
 
   const std::vector<FeatureSegment>& segments() const { return segments_; }
+  // The creases as polylines between corners (a closed crease: first point == last point), in a canonical order.
+  const std::vector<std::vector<Vec3>>& chains() const { return chains_; }
   const std::vector<Vec3>& corners() const { return corners_; }
   // The closest point of the nearest segment within the radius of p; false when there is none.
   bool nearest_point(const Vec3& p, Vec3& out) const;
@@ -38,11 +42,14 @@ class FeatureCurves {
   int64_t nearest_corner(const Vec3& p) const;
 
  private:
+  void build_chains(const SurfaceMesh& surface, const EdgeTable& edges, double cos_sharp,
+                    const std::vector<int>& sharp_degree);
   int64_t cell_key(int64_t i, int64_t j, int64_t k) const;
   std::array<int64_t, 3> cell_of(const Vec3& p) const;
 
   std::vector<FeatureSegment> segments_;
   std::vector<Vec3> corners_;
+  std::vector<std::vector<Vec3>> chains_;
   double radius_;
   std::unordered_map<int64_t, std::vector<uint32_t>> segment_cells_, corner_cells_;
 };

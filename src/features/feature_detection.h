@@ -25,6 +25,7 @@ enum class FeatureTag : uint8_t { Smooth = 0, Edge = 1, Corner = 2 };
 
 struct FeatureOptions {
   bool enabled = true;
+  bool capture = true;  // S49: put interface edge chains on the input's creases (features/feature_capture.h)
   double cos_sharp = 0.9;
   double cos_corner = 0.7;
 };

@@ -1,5 +1,7 @@
 #include "pipeline/mesh_pipeline.h"
 
+#include "features/feature_capture.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -186,12 +188,15 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
   if (options.smooth.steps > 0 || options.features.enabled) {
     say("smoothing");
     const InterfaceSet iface = interface_quads(result.mesh, result.parent_region);
-    const std::vector<FeatureTag> tags =
+    std::vector<FeatureTag> tags =
         detect_features(result.mesh, iface, surfaces, result.tolerance.rounded, options.features, result.features);
     std::vector<FeatureCurves> curves;
     if (options.features.enabled)
       for (const SurfaceObject& o : input.objects)
         curves.emplace_back(o.mesh, options.features.cos_sharp, 2 * result.tolerance.rounded);
+    if (options.features.enabled && options.features.capture)
+      tags = capture_features(result.mesh, iface, curves, result.tolerance.rounded, options.smooth.min_quality,
+                              result.capture);
     smooth_mesh(result.mesh, input.domain, iface, tags, surfaces, options.smooth, result.smoothing, curves);
     clock.lap("smoothing");
     if (options.optimise.sweeps > 0) {

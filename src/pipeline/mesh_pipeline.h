@@ -12,6 +12,7 @@
 #include "core/invariant_report.h"
 #include "core/surface.h"
 #include "input/load_input.h"
+#include "features/feature_capture.h"
 #include "features/feature_detection.h"
 #include "invariants/mesh_invariants.h"
 #include "quality/jacobian.h"
@@ -71,6 +72,7 @@ struct MeshResult {
   ClassificationStats classification;
   FinalSplitStats final_split;
   FeatureStats features;
+  CaptureStats capture;
   SmoothStats smoothing;
   OptimiseStats optimisation;
   JacobianSummary quality;  // of the output mesh (histogram included)

@@ -97,7 +97,11 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
                        {"scaled_jacobian_below_zero", result.quality.below_zero}};
   report["features"] = {{"vertices_sampled", result.features.vertices_sampled},
                         {"edge_vertices", result.features.edge_vertices},
-                        {"corner_vertices", result.features.corner_vertices}};
+                        {"corner_vertices", result.features.corner_vertices},
+                        {"creases", result.capture.creases},
+                        {"creases_captured", result.capture.creases_captured},
+                        {"crease_vertices_moved", result.capture.vertices_moved},
+                        {"crease_moves_refused", result.capture.moves_refused}};
   const SmoothStats& sm = result.smoothing;
   report["smoothing"] = {{"steps_requested", sm.steps_requested},
                          {"steps_performed", sm.steps_performed},

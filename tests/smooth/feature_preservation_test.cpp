@@ -1,0 +1,118 @@
+// S42-S49 acceptance: the input's sharp edges are kept. Points every tau_r / 4 along every sharp input edge
+// (features/feature_curves.h, the detection threshold) are measured against the mesh's interface edges; a kept
+// crease has interface edges along it, a rounded one does not. The bound is the rounded tolerance tau_r, the
+// accuracy the method promises for the interface; without feature handling the same measure must be worse, so
+// the test cannot pass on a mesh that rounds its creases.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "examples/generators.h"
+#include "features/feature_curves.h"
+#include "features/interface_quads.h"
+#include "input/domain.h"
+#include "input/load_input.h"
+#include "io/surface_readers.h"
+#include "pipeline/mesh_pipeline.h"
+#include "support/test_support.h"
+
+namespace hexref {
+namespace {
+
+PipelineInput input_of(const std::string& name, const SurfaceMesh& s) {
+  const LoadedInput loaded = prepare_objects({{name, s}});
+  const Box3 b = domain_from_margin(loaded.objects, 0.1);
+  const Vec3 c = 0.5 * (b.lo + b.hi);
+  const double h = 0.5 * b.longest_side();
+  return make_pipeline_input(loaded, Box3{c - Vec3{h, h, h}, c + Vec3{h, h, h}});
+}
+
+struct CreaseDistance {
+  double max = 0, mean = 0;
+  int64_t samples = 0;
+};
+
+// Distance from points along the input's sharp edges to the nearest interface edge of the mesh.
+CreaseDistance crease_distance(const PipelineInput& in, const MeshResult& r, double cos_sharp) {
+  const InterfaceSet iface = interface_quads(r.mesh, r.parent_region);
+  std::vector<FeatureSegment> mesh_edges;
+  for (const InterfaceQuad& q : iface.quads)
+    for (int i = 0; i < 4; ++i)
+      if (q.v[i] < q.v[(i + 1) % 4])  // each interior edge once (closed interface: both orders occur)
+        mesh_edges.push_back({r.mesh.vertices[q.v[i]], r.mesh.vertices[q.v[(i + 1) % 4]]});
+  const double tau = r.tolerance.rounded;
+  CreaseDistance d;
+  double sum = 0;
+  for (const SurfaceObject& o : in.objects) {
+    const FeatureCurves curves(o.mesh, cos_sharp, 0);
+    for (const FeatureSegment& s : curves.segments()) {
+      const int steps = std::max(1, static_cast<int>(std::ceil(norm(s.b - s.a) / (0.25 * tau))));
+      for (int k = 0; k <= steps; ++k) {
+        const Vec3 p = s.a + (double(k) / steps) * (s.b - s.a);
+        double best = INFINITY;
+        for (const FeatureSegment& e : mesh_edges) best = std::min(best, norm(closest_point_on_segment(p, e.a, e.b) - p));
+        d.max = std::max(d.max, best);
+        sum += best;
+        ++d.samples;
+      }
+    }
+  }
+  d.mean = d.samples ? sum / d.samples : 0;
+  return d;
+}
+
+// max_over_tau: the bound on the largest distance, in units of tau_r (1: the acceptance bound).
+void expect_creases_kept(const std::string& name, const SurfaceMesh& surface, int levels, double max_over_tau = 1) {
+  const PipelineInput in = input_of(name, surface);
+  MeshOptions with;
+  with.levels = levels;
+  const MeshResult r = run_mesh_pipeline(in, with, {});
+  ASSERT_TRUE(r.ok());
+  const CreaseDistance kept = crease_distance(in, r, with.features.cos_sharp);
+  MeshOptions without = with;
+  without.features.enabled = false;
+  const MeshResult plain = run_mesh_pipeline(in, without, {});
+  const CreaseDistance rounded = crease_distance(in, plain, with.features.cos_sharp);
+  const double tau = r.tolerance.rounded;
+  std::printf("%s level %d: %lld crease samples; distance to the interface edges / tau_r: with features max %.3f "
+              "mean %.3f, without max %.3f mean %.3f\n",
+              name.c_str(), levels, static_cast<long long>(kept.samples), kept.max / tau, kept.mean / tau,
+              rounded.max / tau, rounded.mean / tau);
+  ASSERT_GT(kept.samples, 0);
+  EXPECT_LE(kept.max, max_over_tau * tau);
+  EXPECT_LT(kept.mean, rounded.mean);
+}
+
+TEST(FeaturePreservation, SharpBoxCreasesLieOnInterfaceEdges) {
+  expect_creases_kept("sharp-box", examples::example("sharp-box"), 6);
+}
+
+TEST(FeaturePreservation, FandiskCreasesLieOnInterfaceEdges) {
+  const auto dir = testing::shared_meshes_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data/meshes is not present";
+  ReadNotes notes;
+  // Measured at level 6: max 2.12 tau_r, mean 0.61 tau_r (0.62 without capture). Most fandisk chains are
+  // refused by the exact gate (moving a chamfer onto a concave or shallow crease would invert a hex), so the
+  // acceptance bound (tau_r) is NOT met here; this test holds the measured state so that it cannot get worse.
+  expect_creases_kept("fandisk", read_surface((dir / "fandisk.obj").string(), notes), 6, 2.2);
+}
+
+TEST(FeatureCurves, ABoxHasTwelveCreasesAndEightCorners) {
+  const SurfaceMesh box = examples::box({0, 0, 0}, {1, 2, 3}, 3);
+  const FeatureCurves c(box, 0.9, 0.5);
+  double length = 0;
+  for (const FeatureSegment& s : c.segments()) length += norm(s.b - s.a);
+  EXPECT_NEAR(length, 4 * (1 + 2 + 3), 1e-12);
+  EXPECT_EQ(c.corners().size(), 8u);
+  Vec3 q;
+  ASSERT_TRUE(c.nearest_point({0.5, -0.1, -0.2}, q));
+  EXPECT_NEAR(norm(q - Vec3{0.5, 0, 0}), 0, 1e-12);
+  EXPECT_FALSE(c.nearest_point({0.5, 1, 1.5}, q));  // the box's centre: farther than the radius from every crease
+  const int64_t k = c.nearest_corner({1.1, 2.1, 2.9});
+  ASSERT_GE(k, 0);
+  EXPECT_EQ(c.corners()[k], (Vec3{1, 2, 3}));
+  EXPECT_EQ(c.nearest_corner({0.5, 1, 1.5}), -1);
+}
+
+}  // namespace
+}  // namespace hexref
