@@ -39,7 +39,8 @@ const std::vector<OptionSpec> kMeshOptions = {
     {"--no-features", false, "no feature detection: every interface vertex uses the surface rule"},
     {"--feature-angle", true, "degrees: normals further apart make a feature (default acos 0.9 = 25.84)"},
     {"--corner-angle", true, "degrees: a feature is a corner when a normal is within this of the crease axis (default acos 0.7 = 45.57)"},
-    {"--merge-angle", true, "boundary cell merging (S58-S60; not built, refused)"},
+    {"--merge-interior", false, "S58: keep interior leaves whose face and edge neighbours share their level as one hex (hanging nodes result)"},
+    {"--merge-angle", true, "boundary cell merging (S59; not built, refused)"},
     {"--check", true, "cheap (default) | full: which invariants run after meshing"},
     {"--threads", true, "worker threads (default: all cores); output is identical for every count"},
     {"--msh-version", true, "4.1 (default) | 2.2 for .msh output"},
@@ -99,6 +100,7 @@ MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
   o.extra_levels = args.integer("--extra-levels", 2);
   if (o.extra_levels < 0 || o.extra_levels > 4) throw Error(ErrorKind::BadOption, "--extra-levels must be in [0, 4]");
   o.split_tunnels = args.has("--split-tunnels");
+  o.final_split.merge_interior = args.has("--merge-interior");
   o.snap_factor = args.number("--snap-factor", 1.0);
   if (!(o.snap_factor >= 0 && o.snap_factor <= 2)) throw Error(ErrorKind::BadOption, "--snap-factor must be in [0, 2]");
   o.smooth.steps = args.integer("--smooth", 10);
@@ -123,13 +125,13 @@ MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
   };
   o.features.cos_sharp = angle("--feature-angle", 0.9);
   o.features.cos_corner = angle("--corner-angle", 0.7);
-  if (args.has("--merge-angle")) throw Error(ErrorKind::BadOption, "--merge-angle: cell merging (S58-S60) is not built");
+  if (args.has("--merge-angle")) throw Error(ErrorKind::BadOption, "--merge-angle: boundary cell merging (S59) is not built");
   parameters = {{"split", split}, {"check", check}, {"scaffold", "cuboid"}, {"smooth", o.smooth.steps},
                 {"smooth_quality", o.smooth.min_quality},
                 {"optimise", o.optimise.sweeps}, {"optimise_target", o.optimise.target}, {"features", o.features.enabled}, {"feature_capture", o.features.capture},
                 {"feature_cos", o.features.cos_sharp}, {"corner_cos", o.features.cos_corner},
                 {"cut_clamp", o.final_split.cut_clamp}, {"snap_factor", o.snap_factor},
-                {"split_tunnels", o.split_tunnels}, {"extra_levels", o.extra_levels},
+                {"split_tunnels", o.split_tunnels}, {"merge_interior", o.final_split.merge_interior}, {"extra_levels", o.extra_levels},
                 {"tolerance_rounding", args.value("--tolerance-rounding").value_or("linear")}};
   return o;
 }

@@ -74,6 +74,7 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
                              {"out", result.classification.out},
                              {"boundary", result.classification.boundary}}},
                            {"plain_cells", s.plain_cells},
+                           {"merged_cells", s.merged_cells},
                            {"cut_cells", s.cut_cells},
                            {"pieces", s.pieces},
                            {"hidden_boundary_cells", s.hidden_boundary_cells},

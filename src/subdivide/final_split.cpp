@@ -101,7 +101,8 @@ class MeshAssembler {
     if (one_region) {
       if (cell.boundary && cell.level == tree_.leaf_level()) ++stats_.hidden_boundary_cells;
       ++plain_case_cells_;  // added to stats_.cases["0"] at the end (one map update, not one per cell)
-      plain_split(cell, region[0]);
+      if (options_.merge_interior && !cell.boundary && neighbours_same_level(cell)) keep_whole(cell, corner, region[0]);
+      else plain_split(cell, region[0]);
       return;
     }
     cut_split(cell, corner, region);
@@ -343,6 +344,33 @@ class MeshAssembler {
       }
     }
     return snapped;
+  }
+
+  // S58: every leaf sharing a face or an edge with the cell has its level (outside the domain: nothing).
+  bool neighbours_same_level(const Cell& cell) const {
+    const int64_t s = tree_.size_of(cell), n = lattice_.n();
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int away = std::abs(dx) + std::abs(dy) + std::abs(dz);
+          if (away == 0 || away == 3) continue;  // itself, or a vertex neighbour
+          // A lattice point inside the neighbour region (strictly inside it along the shared face or edge).
+          const int64_t d[3] = {dx, dy, dz}, o[3] = {cell.origin.i, cell.origin.j, cell.origin.k};
+          int64_t q[3];
+          for (int a = 0; a < 3; ++a) q[a] = d[a] < 0 ? o[a] - 1 : d[a] == 0 ? o[a] + s / 2 : o[a] + s;
+          if (q[0] < 0 || q[1] < 0 || q[2] < 0 || q[0] >= n || q[1] >= n || q[2] >= n) continue;
+          const Cell& c = tree_.cells()[tree_.locate({uint32_t(q[0]), uint32_t(q[1]), uint32_t(q[2])})];
+          if (c.level != cell.level) return false;
+        }
+    return true;
+  }
+
+  void keep_whole(const Cell& cell, const std::array<LatticeIndex, 8>& corner, int region) {
+    ++stats_.merged_cells;
+    Hex hex;
+    for (int c = 0; c < 8; ++c) hex[c] = lattice_vertex(corner[c]);
+    lattice_boxes_.push_back({cell.origin, tree_.size_of(cell)});
+    add_hex(hex, region, cell.level);
   }
 
   void plain_split(const Cell& cell, int region) {

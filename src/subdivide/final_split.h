@@ -24,10 +24,15 @@ namespace hexref {
 struct FinalSplitOptions {
   double cut_clamp = 0.25; // cut points stay within [clamp, 1 - clamp] of their cell edge
   double snap_band = 0;    // corners this close to the surface may be snapped across it (the pipeline sets it)
+  // S58 interior merging: a leaf that is not a boundary cell, whose corners lie in one region and whose face and
+  // edge neighbours are all leaves of its own level, becomes one hex instead of 8; the nodes its neighbours put on
+  // its faces and edges become hanging nodes (found like the adaptive ones).
+  bool merge_interior = false;
 };
 
 struct FinalSplitStats {
   int64_t plain_cells = 0, cut_cells = 0, pieces = 0;
+  int64_t merged_cells = 0;            // S58: plain leaves kept whole
   int64_t hidden_boundary_cells = 0;   // meet the surface but all corners in one region (MC case 0)
   int64_t multi_surface_cells = 0;     // corners in regions no single surface separates (refused: error)
   int64_t tunnel_suspects = 0;         // the trilinear interpolant may join two pieces (S38 split candidates)
