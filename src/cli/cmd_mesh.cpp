@@ -9,6 +9,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/mesh_scaffold.h"
 #include "core/error.h"
 #include "input/domain.h"
 #include "io/atomic_file.h"
@@ -44,6 +45,8 @@ const std::vector<OptionSpec> kMeshOptions = {
     {"--extra-levels", true, "levels a run may add when two surfaces share a cell (default 2)"},
     {"--split-tunnels", false, "S38 literally: while tunnel cells remain, mesh one level deeper (within --extra-levels)"},
     {"--snap-factor", true, "BOUNDARY corners within this many tolerances may be snapped across the surface to avoid a bridge piece (default 1)"},
+    {"--scaffold", true, "cuboid (default) | voronoi: the start of the subdivision (S10-S22; voronoi needs --stop-after scaffold for now)"},
+    {"--stop-after", true, "scaffold: write the scaffold itself (.vtu, cell-data 'cell' and 'object') and its report, no meshing"},
     {"--keep-invalid", false, "write the mesh even when an invariant fails (exit code stays 1)"},
     {"--quiet", false, "no progress on the terminal"},
     {"--help", false, "this help"},
@@ -156,6 +159,17 @@ int cmd_mesh(const std::vector<std::string>& argv) {
   }
   nlohmann::json parameters;
   const MeshOptions options = mesh_options(args, parameters);
+  const std::string scaffold = args.value("--scaffold").value_or("cuboid");
+  if (scaffold != "cuboid" && scaffold != "voronoi")
+    throw Error(ErrorKind::BadOption, "--scaffold must be cuboid or voronoi, not '" + scaffold + "'");
+  const bool stop_after_scaffold = args.has("--stop-after");
+  if (stop_after_scaffold && *args.value("--stop-after") != "scaffold")
+    throw Error(ErrorKind::BadOption, "--stop-after must be scaffold, not '" + *args.value("--stop-after") + "'");
+  if (stop_after_scaffold && hex_mesh_format(out) != "vtu")
+    throw Error(ErrorKind::UnsupportedFormat, "--stop-after scaffold writes .vtu only, not '" + out + "'");
+  if (scaffold == "voronoi" && !stop_after_scaffold)
+    throw Error(ErrorKind::BadOption, "--scaffold voronoi: meshing on the Voronoi scaffold (issue 5 part 5: subdivision of "
+                                      "general tri-linear hexes) is not built; --stop-after scaffold writes the scaffold");
   std::unique_ptr<tbb::global_control> threads;
   if (args.has("--threads")) {
     const int n = args.integer("--threads", 1);
@@ -172,6 +186,7 @@ int cmd_mesh(const std::vector<std::string>& argv) {
       input, args.has("--domain") ? parse_domain(*args.value("--domain"))
                                   : cube_around(domain_from_margin(input.objects, args.number("--margin", 0.1))));
   check_inside_domain(input.objects, pin.domain);
+  if (stop_after_scaffold) return mesh_stop_after_scaffold(args, input, notes, pin, scaffold == "voronoi", parameters);
 
   const bool show = !args.has("--quiet") && ::isatty(2);
   const MeshResult result = run_mesh_pipeline(pin, options, [&](const std::string& stage) {

@@ -25,6 +25,8 @@ enum class ErrorKind {
   WriteFailed,
   // The TetGen baseline (S89) failed or died on this input (exit 2)
   TetgenFailed,
+  // The Voronoi scaffold (S10-S21) could not reach its acceptance test within its bounds on this input (exit 2)
+  ScaffoldFailed,
 };
 
 const char* error_kind_name(ErrorKind kind);  // e.g. "non-manifold-edge"

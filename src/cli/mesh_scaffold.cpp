@@ -1,0 +1,71 @@
+#include "cli/mesh_scaffold.h"
+
+#include <cstdio>
+
+#include "io/atomic_file.h"
+#include "report/json_values.h"
+#include "scaffold/build_scaffold.h"
+#include "scaffold/scaffold_checks.h"
+#include "scaffold/scaffold_output.h"
+
+namespace hexref::cli {
+
+namespace {
+
+// The cuboid start (S22) in the scaffold's terms: one hex, the box.
+scaffold::VoronoiScaffold cuboid_scaffold(const Box3& box) {
+  scaffold::VoronoiScaffold s;
+  const scaffold::ConvexPolytope p = scaffold::box_polytope(box);
+  s.scaffold.points = p.vertices;
+  s.scaffold.hexes = {Hex{0, 1, 2, 3, 4, 5, 6, 7}};
+  s.scaffold.cell = {0};
+  s.invariants = {scaffold::check_scaffold_hexes(s.scaffold), scaffold::check_scaffold_conformity(s.scaffold, box),
+                  scaffold::check_scaffold_jacobians(s.scaffold), scaffold::check_scaffold_volume(s.scaffold, box)};
+  return s;
+}
+
+}  // namespace
+
+int mesh_stop_after_scaffold(const Args& args, const LoadedInput& input, const std::vector<std::string>& notes,
+                             const PipelineInput& pin, bool voronoi, nlohmann::json parameters) {
+  const scaffold::VoronoiScaffold s = voronoi ? scaffold::build_voronoi_scaffold(pin.objects, pin.domain)
+                                              : cuboid_scaffold(pin.domain);
+  parameters["scaffold"] = voronoi ? "voronoi" : "cuboid";
+  parameters["stop_after"] = "scaffold";
+  nlohmann::json section = voronoi ? scaffold::scaffold_json(s)
+                                   : nlohmann::json{{"mode", "cuboid"}, {"cells", 1}, {"scaffold_hexes", 1}, {"ok", s.ok()}};
+  if (!voronoi) {
+    nlohmann::json inv = nlohmann::json::array();
+    for (const auto& r : s.invariants) inv.push_back(invariant_json(r));
+    section["invariants"] = inv;
+  }
+  const nlohmann::json report = {{"command", "mesh"},
+                                 {"objects", objects_json(input, notes)},
+                                 {"domain", {{"lo", {pin.domain.lo.x, pin.domain.lo.y, pin.domain.lo.z}},
+                                             {"hi", {pin.domain.hi.x, pin.domain.hi.y, pin.domain.hi.z}}}},
+                                 {"parameters", parameters},
+                                 {"scaffold", section}};
+  if (args.has("--report"))
+    write_file_atomically(*args.value("--report"), [&](std::FILE* f) { std::fputs((report.dump(2) + "\n").c_str(), f); });
+  if (s.ok() || args.has("--keep-invalid")) {
+    std::vector<int32_t> object;
+    for (int32_t c : s.scaffold.cell) object.push_back(voronoi ? s.sites[c].object + 1 : 0);
+    scaffold::write_scaffold_vtu(*args.value("-o"), scaffold::to_hex_mesh(s.scaffold), s.scaffold.cell, object);
+  }
+  std::printf("hexref mesh: %s scaffold: %zu sites, %zu cells, %zu hexes, %zu points\n", voronoi ? "voronoi" : "cuboid",
+              s.sites.size(), voronoi ? s.diagram.cells.size() : size_t{1}, s.scaffold.hexes.size(), s.scaffold.points.size());
+  for (const auto& r : s.invariants) {
+    if (r.ok()) continue;
+    std::printf("invariant %s FAILED (%lld of %lld): %s\n", r.id.c_str(), (long long)r.violations, (long long)r.checked,
+                r.description.c_str());
+    for (const auto& e : r.examples) std::printf("  %s\n", e.detail.c_str());
+  }
+  if (!s.ok()) {
+    std::printf("%s\n", args.has("--keep-invalid") ? "scaffold written although invariants failed (--keep-invalid)"
+                                                   : "no scaffold written: invariants failed (see above; --keep-invalid writes it)");
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace hexref::cli

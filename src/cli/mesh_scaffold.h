@@ -1,0 +1,18 @@
+// `hexref mesh --stop-after scaffold`: builds the scaffold (cuboid: the box as one hex; voronoi: S10-S21,
+// src/scaffold/) and writes it with its report instead of meshing. Returns the exit code.
+#pragma once
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/args.h"
+#include "input/load_input.h"
+#include "pipeline/mesh_pipeline.h"
+
+namespace hexref::cli {
+
+int mesh_stop_after_scaffold(const Args& args, const LoadedInput& input, const std::vector<std::string>& notes,
+                             const PipelineInput& pin, bool voronoi, nlohmann::json parameters);
+
+}  // namespace hexref::cli
