@@ -1,5 +1,6 @@
 #include "scaffold/exact_geometry.h"
 
+#include <cmath>
 #include <map>
 #include <utility>
 
@@ -67,7 +68,34 @@ ConvexPolytope box_polytope(const Box3& b) {
   return p;
 }
 
+namespace {
+
+// -1 / +1 when every point is certainly strictly inside / outside the plane by a double evaluation with a margin
+// far above its rounding (each rational rounds with relative error 2^-53; the sum of 4 terms loses a few more
+// ulps), 0 when not certain either way.
+int certain_side_of_all(const std::vector<QPoint>& points, const QPlane& plane) {
+  const double nx = plane.n.x.get_d(), ny = plane.n.y.get_d(), nz = plane.n.z.get_d(), d = plane.d.get_d();
+  bool all_in = true, all_out = true;
+  for (const QPoint& p : points) {
+    const double x = p.x.get_d(), y = p.y.get_d(), z = p.z.get_d();
+    const double v = nx * x + ny * y + nz * z - d;
+    const double margin = 1e-12 * (std::fabs(nx * x) + std::fabs(ny * y) + std::fabs(nz * z) + std::fabs(d)) + 1e-300;
+    all_in &= v < -margin;
+    all_out &= v > margin;
+    if (!all_in && !all_out) return 0;
+  }
+  return all_in ? -1 : (all_out ? 1 : 0);
+}
+
+}  // namespace
+
 void clip(ConvexPolytope& poly, const QPlane& plane, int32_t label) {
+  const int certain = certain_side_of_all(poly.vertices, plane);
+  if (certain < 0) return;
+  if (certain > 0) {
+    poly = {};
+    return;
+  }
   const size_t nv = poly.vertices.size();
   std::vector<int> side(nv);
   bool any_in = false, any_out = false;
@@ -164,6 +192,9 @@ mpq_class volume(const ConvexPolytope& poly) {
 }
 
 std::vector<QPoint> clip_polygon(const std::vector<QPoint>& polygon, const QPlane& plane) {
+  const int certain = certain_side_of_all(polygon, plane);
+  if (certain < 0) return polygon;
+  if (certain > 0) return {};
   std::vector<mpq_class> value;
   value.reserve(polygon.size());
   bool any_out = false;

@@ -1,8 +1,10 @@
 // Exact rational geometry for the Voronoi scaffold: points, planes, convex polytopes clipped by half-spaces,
 // convex polygons clipped the same way (paper 3.1-3.2, spec/scaffold.md).
 //
-// Arithmetic: exact, GMP rationals (mpq_class). Doubles enter exactly (every double is a rational); the only
-// rounding is to_double(), used for output and for conservative bounding boxes, never for a decision.
+// Arithmetic: exact, GMP rationals (mpq_class). Doubles enter exactly (every double is a rational). Clipping first
+// tries a double filter that only answers when every point is on one side by a margin (1e-12 relative) far above
+// its rounding; otherwise the signs are exact. to_double() is used for output, for conservative bounding boxes
+// and that filter, never alone for a decision.
 #pragma once
 #include <gmpxx.h>
 

@@ -10,6 +10,8 @@ namespace hexref::scaffold {
 
 namespace {
 
+constexpr size_t kMaxKernelPlanes = 400;
+
 struct QLess {
   bool operator()(const QPoint& a, const QPoint& b) const { return lex_less(a, b); }
 };
@@ -22,10 +24,18 @@ int corner_sign(const std::vector<QPoint>& pts, const Hex& h, int i) {
 
 // The kernel K(C): the cell cut by the half-space each centre corner (corner 6, neighbours f_ca, f_bc, f_ab)
 // needs: (a - c).((b - a) x (d - a)) > 0, i.e. n.c < n.a with n = (b - a) x (d - a).
-ConvexPolytope kernel(const ConvexPolytope& cell, const CellHexes& hexes, const std::vector<QPlane>& extra) {
+// The extra half-spaces the site violates go first, so that an empty kernel (a patch not star-shaped from any
+// point of the cell) shows after a few clips.
+ConvexPolytope kernel(const ConvexPolytope& cell, const CellHexes& hexes, const std::vector<QPlane>& extra,
+                      const QPoint& site) {
   ConvexPolytope k = cell;
-  for (const QPlane& p : extra) {
-    clip(k, p, -100);
+  std::vector<const QPlane*> order;
+  for (const QPlane& p : extra)
+    if (sgn(p.value(site)) >= 0) order.push_back(&p);
+  for (const QPlane& p : extra)
+    if (sgn(p.value(site)) < 0) order.push_back(&p);
+  for (const QPlane* p : order) {
+    clip(k, *p, -100);
     if (k.empty()) return k;
   }
   for (const Hex& h : hexes.hexes) {
@@ -113,7 +123,10 @@ ExactScaffold radial_scaffold(const SiteDiagram& diagram, const std::vector<Site
     }
     if (!valid(centre, hexes)) {
       kind = CentreKind::Kernel;
-      const ConvexPolytope k = kernel(p, hexes, extra);
+      // Efficiency bound only (never correctness): a cell with more than kMaxKernelPlanes star half-spaces whose
+      // site and vertex average both fail is split rather than searched.
+      const ConvexPolytope k = extra.size() > kMaxKernelPlanes ? ConvexPolytope{}
+                                                               : kernel(p, hexes, extra, to_q(sites[cell.site].position));
       const bool found = !k.empty() && sgn(volume(k)) > 0;
       if (found) {
         const QPoint exact = vertex_average(k.vertices);
