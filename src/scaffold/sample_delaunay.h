@@ -26,7 +26,7 @@ struct SampleDelaunay {
   int64_t duplicate_samples = 0;   // samples at the position of an earlier one (they have no cell)
 };
 
-// Precondition: finite coordinates, at least 4 samples not all coplanar.
+// Precondition: finite coordinates. Samples that do not span 3 dimensions give an empty result (no neighbours).
 SampleDelaunay delaunay_of_samples(const std::vector<Vec3>& samples);
 
 }  // namespace hexref::scaffold

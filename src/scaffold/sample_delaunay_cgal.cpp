@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <utility>
 
-#include "core/error.h"
 #include "scaffold/sample_delaunay.h"
 
 namespace hexref::scaffold {
@@ -23,8 +22,8 @@ SampleDelaunay delaunay_of_samples(const std::vector<Vec3>& samples) {
   for (uint32_t i = 0; i < samples.size(); ++i)
     points.emplace_back(K::Point_3(samples[i].x, samples[i].y, samples[i].z), i);
   const Delaunay dt(points.begin(), points.end());
-  if (dt.dimension() < 3) throw Error(ErrorKind::InvariantViolated, "sample Delaunay: the samples are coplanar");
   SampleDelaunay out;
+  if (dt.dimension() < 3) return out;  // the caller reports it (no hexref::Error here: this library links first)
   out.neighbours.resize(samples.size());
   out.duplicate_samples = static_cast<int64_t>(samples.size() - dt.number_of_vertices());
   for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {

@@ -125,6 +125,8 @@ SamplePartition partition_samples(const std::vector<SurfaceObject>& objects, con
   std::vector<int> level(triangles.size(), 0);
   for (int round = 0;; ++round) {
     p.delaunay = delaunay_of_samples(p.samples.points);
+    if (p.delaunay.neighbours.size() != p.samples.points.size())
+      throw Error(ErrorKind::ScaffoldFailed, "sample Delaunay (S11): the samples do not span three dimensions");
     p.separation = check_sample_separation(objects, p.samples, p.delaunay, box, &p.exact_cell_tests);
     if (p.separation.ok()) return p;
     if (round == max_rounds)
