@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "invariants/check_mesh.h"
 #include "io/hex_mesh_io.h"
+#include "quality/jacobian.h"
 #include "report/json_values.h"
 
 namespace hexref::cli {
@@ -52,6 +53,9 @@ int cmd_check(const std::vector<std::string>& argv) {
     j["mesh"] = {{"file", args.positional()[0]}, {"vertices", mesh.vertices.size()}, {"hexes", mesh.hexes.size()},
                  {"hanging_nodes", mesh.hanging.size()}};
     j["ok"] = result.ok();
+    const JacobianSummary q = summarize_jacobians(mesh);  // for benchmarks comparing meshers (tools/bench)
+    j["quality"] = {{"min_scaled_jacobian", q.min_scaled_jacobian}, {"mean_scaled_jacobian", q.mean_scaled_jacobian},
+                    {"inverted", q.inverted}};
     if (with_surfaces)
       j["distances"] = {{"tolerance", result.tolerance},
                         {"max_distance_mesh_to_surface", result.max_distance_mesh_to_surface},
