@@ -188,6 +188,7 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
     const InterfaceSet iface = interface_quads(result.mesh, result.parent_region);
     const std::vector<FeatureTag> tags =
         detect_features(result.mesh, iface, surfaces, result.tolerance.rounded, options.features, result.features);
+    clock.lap("features");  // interface quads and feature tags (tools/bench shows the stages apart)
     smooth_mesh(result.mesh, input.domain, iface, tags, surfaces, options.smooth, result.smoothing);
     clock.lap("smoothing");
   }

@@ -61,24 +61,32 @@ class Smoother {
     const size_t n = m_.vertices.size();
     // Hanging nodes are re-set with this file's formula first, so that undoing their masters restores them
     // bit-exactly; they were within rounding of it already.
-    const std::vector<Vec3> original = m_.vertices;
-    std::vector<uint32_t> changed = reset_hanging();
-    if (!hexes_valid(hexes_around(changed))) {
-      m_.vertices = original;
-      stats_.hanging_reset_inverted = true;
-      return;
+    {
+      const std::vector<Vec3> original = m_.vertices;  // freed before the steps (peak memory)
+      std::vector<uint32_t> changed = reset_hanging();
+      if (!hexes_valid(hexes_around(changed))) {
+        m_.vertices = original;
+        stats_.hanging_reset_inverted = true;
+        return;
+      }
     }
-    std::vector<Vec3> next(n);
+    std::vector<Vec3> old;  // the positions before the step, one buffer for every step
     std::vector<char> moved(n);
-    std::vector<double> before_quality;
+    // Quality gate: the scaled Jacobian of every hex at the current positions, kept up to date by the gate
+    // (every hex whose corners change is in the next round's check list, and the last round undoes nothing),
+    // so a step reads its "before" values and the mesh minimum instead of recomputing them.
+    std::vector<double> quality, before_quality;
+    if (options_.min_quality > 0) quality = all_qualities(m_.vertices);
     double floor = 0;
     for (int step = 0; step < options_.steps; ++step) {
-      const std::vector<Vec3> old = m_.vertices;
-      tbb::parallel_for(size_t(0), n, [&](size_t v) { next[v] = new_position(old, v); });
+      old = m_.vertices;
+      // Jacobi: new positions read `old` only, so they are written in place (no third array).
+      tbb::parallel_for(size_t(0), n, [&](size_t v) { m_.vertices[v] = new_position(old, v); });
       std::vector<uint32_t> moved_list;
       for (size_t v = 0; v < n; ++v) {
-        moved[v] = !(next[v] == old[v]);
-        if (moved[v]) moved_list.push_back(static_cast<uint32_t>(v)), m_.vertices[v] = next[v];
+        moved[v] = !(m_.vertices[v] == old[v]);
+        if (moved[v]) moved_list.push_back(static_cast<uint32_t>(v));
+        else m_.vertices[v] = old[v];  // bit-exact old value when equal (-0.0 == 0.0)
       }
       if (moved_list.empty()) break;
       ++stats_.steps_performed;
@@ -86,15 +94,10 @@ class Smoother {
       for (uint32_t h : reset_hanging()) touched.push_back(h);
       std::vector<uint32_t> check = hexes_around(touched);
       if (options_.min_quality > 0) {  // the scaled Jacobians before the step, for the optional quality gate
-        // Later gate rounds check subsets of these hexes (those around undone vertices and their hanging nodes).
-        before_quality.resize(m_.hexes.size());
-        tbb::parallel_for(size_t(0), check.size(), [&](size_t i) {
-          HexPoints x;
-          for (int k = 0; k < 8; ++k) x[k] = old[m_.hexes[check[i]][k]];
-          before_quality[check[i]] = scaled_jacobian(x);
-        });
+        before_quality = quality;
         // The floor never goes below the mesh's minimum before the step: the minimum cannot decrease.
-        floor = std::max(options_.min_quality, global_min(old));
+        floor = std::max(options_.min_quality,
+                         quality.empty() ? 1.0 : *std::min_element(quality.begin(), quality.end()));
       }
       int64_t kept = static_cast<int64_t>(moved_list.size());
       for (;;) {
@@ -104,6 +107,7 @@ class Smoother {
           bad[i] = !corners_positive_exact(x);
           if (!bad[i] && options_.min_quality > 0) {
             const double q = scaled_jacobian(x);
+            quality[check[i]] = q;
             bad[i] = q < std::min(floor, before_quality[check[i]]);
           }
         });
@@ -303,19 +307,26 @@ class Smoother {
       for (auto it = b; it != e; ++it)
         if (!mark_[*it]) mark_[*it] = 1, out.push_back(*it);
     }
-    for (uint32_t h : out) mark_[h] = 0;
-    std::sort(out.begin(), out.end());
+    if (out.size() * 16 < m_.hexes.size()) {
+      for (uint32_t h : out) mark_[h] = 0;
+      std::sort(out.begin(), out.end());
+      return out;
+    }
+    // Most hexes marked (the first gate round): the ascending list by a scan, not a sort.
+    size_t k = 0;
+    for (size_t h = 0; h < mark_.size(); ++h)
+      if (mark_[h]) mark_[h] = 0, out[k++] = static_cast<uint32_t>(h);
     return out;
   }
 
-  double global_min(const std::vector<Vec3>& x) const {
+  std::vector<double> all_qualities(const std::vector<Vec3>& x) const {
     std::vector<double> q(m_.hexes.size());
     tbb::parallel_for(size_t(0), m_.hexes.size(), [&](size_t e) {
       HexPoints p;
       for (int k = 0; k < 8; ++k) p[k] = x[m_.hexes[e][k]];
       q[e] = scaled_jacobian(p);
     });
-    return q.empty() ? 1.0 : *std::min_element(q.begin(), q.end());
+    return q;
   }
 
   bool hexes_valid(const std::vector<uint32_t>& hexes) const {
