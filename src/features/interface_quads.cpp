@@ -1,6 +1,7 @@
 #include "features/interface_quads.h"
 
 #include <algorithm>
+#include <climits>
 
 namespace hexref {
 
@@ -10,15 +11,31 @@ InterfaceSet interface_quads(const HexMesh& mesh, const std::vector<int>& parent
     uint32_t hex;
     uint8_t face;
   };
+  // Only faces whose 4 vertices all touch hexes of two regions can separate two regions. The filter depends on
+  // the face's vertices alone, so a shared face is kept from both hexes or from neither: the pairs found below
+  // are those of the full face list, in the same order, at a fraction of its memory (6 faces per hex) and sort.
+  constexpr int32_t kUnseen = INT32_MIN, kMixed = INT32_MIN + 1;
+  std::vector<int32_t> vertex_region(mesh.vertices.size(), kUnseen);
+  for (size_t e = 0; e < mesh.hexes.size(); ++e)
+    for (uint32_t v : mesh.hexes[e]) {
+      int32_t& r = vertex_region[v];
+      if (r == kUnseen) r = mesh.region[e];
+      else if (r != mesh.region[e]) r = kMixed;
+    }
   std::vector<Face> faces;
-  faces.reserve(mesh.hexes.size() * 6);
   for (size_t e = 0; e < mesh.hexes.size(); ++e)
     for (int f = 0; f < 6; ++f) {
       Face x{{}, static_cast<uint32_t>(e), static_cast<uint8_t>(f)};
-      for (int i = 0; i < 4; ++i) x.key[i] = mesh.hexes[e][kHexFaces[f][i]];
+      bool mixed = true;
+      for (int i = 0; i < 4; ++i) {
+        x.key[i] = mesh.hexes[e][kHexFaces[f][i]];
+        mixed &= vertex_region[x.key[i]] == kMixed;
+      }
+      if (!mixed) continue;
       std::sort(x.key.begin(), x.key.end());
       faces.push_back(x);
     }
+  std::vector<int32_t>().swap(vertex_region);
   std::sort(faces.begin(), faces.end(), [](const Face& a, const Face& b) {
     return a.key != b.key ? a.key < b.key : a.hex < b.hex;
   });

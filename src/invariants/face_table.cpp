@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <climits>
 
 #include "core/error.h"
 
@@ -21,20 +22,46 @@ bool rest_less(const FaceTable::Entry& a, const FaceTable::Entry& b) {
   if (a.rest[2] != b.rest[2]) return a.rest[2] < b.rest[2];
   return a.slot < b.slot;
 }
+
+// Per vertex: touched by hexes of two or more regions (empty when the mesh has no regions: keep every face).
+std::vector<char> region_boundary_vertices(const HexMesh& mesh, uint32_t max_id) {
+  std::vector<char> mixed;
+  if (mesh.region.size() != mesh.hexes.size() || mesh.hexes.empty()) return mixed;
+  std::vector<int32_t> first(size_t(max_id) + 1, INT32_MIN);
+  mixed.assign(size_t(max_id) + 1, 0);
+  for (size_t e = 0; e < mesh.hexes.size(); ++e)
+    for (uint32_t v : mesh.hexes[e]) {
+      if (first[v] == INT32_MIN) first[v] = mesh.region[e];
+      else if (first[v] != mesh.region[e]) mixed[v] = 1;
+    }
+  return mixed;
+}
+
 }  // namespace
 
-FaceTable::FaceTable(const HexMesh& mesh) {
-  const size_t faces = mesh.hexes.size() * 6;
-  if (faces > UINT32_MAX) throw Error(ErrorKind::ResourceLimit, "face table: more than 2^32 hex faces");
+FaceTable::FaceTable(const HexMesh& mesh, Faces which) {
+  if (mesh.hexes.size() * 6 > UINT32_MAX) throw Error(ErrorKind::ResourceLimit, "face table: more than 2^32 hex faces");
   uint32_t max_id = 0;
   for (const Hex& h : mesh.hexes)
     for (uint32_t v : h) max_id = std::max(max_id, v);
+  const std::vector<char> mixed = which == Faces::RegionBoundaries ? region_boundary_vertices(mesh, max_id)
+                                                                   : std::vector<char>{};
+  auto kept = [&](const Hex& h, int f) {
+    if (mixed.empty()) return true;
+    for (int i = 0; i < 4; ++i)
+      if (!mixed[h[kHexFaces[f][i]]]) return false;
+    return true;
+  };
+  size_t faces = 0;
+  for (const Hex& h : mesh.hexes)
+    for (int f = 0; f < 6; ++f) faces += kept(h, f);
   // Minimum ids per face, to bucket; sparse ids get a dense rank (order-preserving) instead of id buckets.
   size_t buckets = mesh.hexes.empty() ? 0 : size_t(max_id) + 1;
   if (buckets > 4 * (faces + mesh.vertices.size()) + 1024) {
     ids_.reserve(faces);
     for (const Hex& h : mesh.hexes)
-      for (int f = 0; f < 6; ++f) ids_.push_back(sorted_face(h, f)[0]);
+      for (int f = 0; f < 6; ++f)
+        if (kept(h, f)) ids_.push_back(sorted_face(h, f)[0]);
     std::sort(ids_.begin(), ids_.end());
     ids_.erase(std::unique(ids_.begin(), ids_.end()), ids_.end());
     ids_.shrink_to_fit();
@@ -42,13 +69,15 @@ FaceTable::FaceTable(const HexMesh& mesh) {
   }
   offsets_.assign(buckets + 1, 0);
   for (const Hex& h : mesh.hexes)
-    for (int f = 0; f < 6; ++f) ++offsets_[bucket_of(sorted_face(h, f)[0]) + 1];
+    for (int f = 0; f < 6; ++f)
+      if (kept(h, f)) ++offsets_[bucket_of(sorted_face(h, f)[0]) + 1];
   for (size_t b = 0; b < buckets; ++b) offsets_[b + 1] += offsets_[b];
   entries_.resize(faces);
   {
     std::vector<uint32_t> fill(offsets_.begin(), offsets_.end() - 1);
     for (size_t e = 0; e < mesh.hexes.size(); ++e)
       for (int f = 0; f < 6; ++f) {
+        if (!kept(mesh.hexes[e], f)) continue;
         const Key k = sorted_face(mesh.hexes[e], f);
         entries_[fill[bucket_of(k[0])]++] = Entry{{k[1], k[2], k[3]}, static_cast<uint32_t>(e * 6 + f)};
       }

@@ -113,7 +113,7 @@ InvariantReport check_interfaces(const HexMesh& mesh, const std::vector<int>& pa
   std::vector<std::vector<Quad>> quads(objects);
   {
     // A face seen by two or more hexes joins its first and last hex; the quad keeps its first hex's order.
-    const FaceTable faces(mesh);
+    const FaceTable faces(mesh, FaceTable::Faces::RegionBoundaries);
     faces.for_each_group([&](const FaceTable::Group& g) {
       if (g.size() < 2) return;
       const FaceTable::Entry& first = faces.entries()[g.begin];

@@ -37,7 +37,7 @@ class Stopwatch {
 SurfaceMesh interface_triangles(const HexMesh& mesh) {
   std::vector<uint32_t> slots;  // hex * 6 + face
   {
-    const FaceTable faces(mesh);
+    const FaceTable faces(mesh, FaceTable::Faces::RegionBoundaries);
     faces.for_each_group([&](const FaceTable::Group& g) {
       const int first_region = mesh.region[faces.entries()[g.begin].hex()];
       for (uint32_t i = g.begin + 1; i < g.end; ++i)
