@@ -82,7 +82,7 @@ void measure_accuracy(const PipelineInput& input, const SurfaceIndex& surfaces, 
   result.max_distance_mesh_to_surface = parallel_max(iface.vertices.size(), result.max_distance_mesh_to_surface,
                                                      [&](size_t v) { return surfaces.distance(iface.vertices[v]); });
   if (iface.triangles.empty()) return;
-  const TriangleOctree tree(iface, result.domain, 12);
+  const TriangleOctree tree(iface, result.domain, 12, 32);
   for (const SurfaceObject& o : input.objects)
     result.max_distance_surface_to_mesh =
         parallel_max(o.mesh.vertices.size(), result.max_distance_surface_to_mesh,
