@@ -1,6 +1,7 @@
 #include "octree/triangle_octree.h"
 
 #include <algorithm>
+#include <functional>
 #include <array>
 #include <cmath>
 #include <queue>
@@ -178,7 +179,7 @@ bool TriangleOctree::canonical_less(uint32_t a, uint32_t b) const {
   return a < b;
 }
 
-NearestResult TriangleOctree::nearest(const Vec3& p) const {
+NearestResult TriangleOctree::nearest(const Vec3& p, uint32_t hint) const {
   NearestResult best;
   auto consider = [&](uint32_t t) {
     const std::array<Vec3, 3> c = canonical_corners(t);
@@ -187,23 +188,30 @@ NearestResult TriangleOctree::nearest(const Vec3& p) const {
         (d2 == best.squared_distance && (best.triangle == UINT32_MAX || canonical_less(t, best.triangle))))
       best = {t, d2};
   };
+  if (hint < mesh_.triangles.size()) consider(hint);
   for (uint32_t t : overflow_) consider(t);
   // A node is skipped only when its lower bound is clearly above the best, so that equal distances found
-  // through other leaves still compete on id (the result does not depend on visiting order).
+  // through other leaves still compete on id (the result does not depend on visiting order, nor on the hint:
+  // every triangle within the final best's bound is considered either way).
   auto prunable = [&](double bound) { return bound > best.squared_distance * (1 + 0x1p-30); };
   using Entry = std::pair<double, uint32_t>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  queue.push({box_squared_distance(p, nodes_[0].box), 0});
-  while (!queue.empty()) {
-    const auto [bound, index] = queue.top();
-    queue.pop();
+  // A min-heap on a per-thread buffer (no allocation per query); entries are unique, so the pop order is
+  // fixed by their values alone.
+  thread_local std::vector<Entry> heap;
+  heap.clear();
+  const auto later = std::greater<Entry>();
+  heap.push_back({box_squared_distance(p, nodes_[0].box), 0});
+  while (!heap.empty()) {
+    std::pop_heap(heap.begin(), heap.end(), later);
+    const auto [bound, index] = heap.back();
+    heap.pop_back();
     if (prunable(bound)) break;
     const Node& node = nodes_[index];
     if (node.first_child >= 0) {
       for (int c = 0; c < 8; ++c) {
         const uint32_t child = static_cast<uint32_t>(node.first_child + c);
         const double b = box_squared_distance(p, nodes_[child].box);
-        if (!prunable(b)) queue.push({b, child});
+        if (!prunable(b)) heap.push_back({b, child}), std::push_heap(heap.begin(), heap.end(), later);
       }
       continue;
     }

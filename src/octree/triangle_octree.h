@@ -61,7 +61,9 @@ class TriangleOctree {
 
   // Closest triangle and its squared distance. Floating point, computed on each triangle's canonical corners
   // and with ties broken by the canonical order, so the answer does not depend on triangle numbering.
-  NearestResult nearest(const Vec3& p) const;
+  // `hint` (any triangle id, e.g. the answer for a nearby point) is considered first: it only tightens the
+  // pruning bound early, the answer is the same with or without it.
+  NearestResult nearest(const Vec3& p, uint32_t hint = std::numeric_limits<uint32_t>::max()) const;
 
   // A triangle's corners rotated to start at the lexicographically smallest (orientation kept): floating-point
   // constructions on them give the same bits whatever the triangle's id or starting corner.

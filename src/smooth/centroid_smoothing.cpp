@@ -54,6 +54,7 @@ class Smoother {
       for (uint32_t v : m_.hexes[e]) emit(v);
     });
     classify();
+    hint_.assign(n, UINT32_MAX);
   }
 
   void run() {
@@ -218,10 +219,12 @@ class Smoother {
     return out;
   }
 
-  Vec3 project(int object, const Vec3& p) const {
+  // v's last nearest triangle seeds the search (the same answer, found with less pruning work).
+  Vec3 project(size_t v, int object, const Vec3& p) const {
     if (!options_.project || object < 0) return p;
     const TriangleOctree& tree = surfaces_.octree(object);
-    const NearestResult r = tree.nearest(p);
+    const NearestResult r = tree.nearest(p, hint_[v]);
+    hint_[v] = r.triangle;
     if (r.triangle == UINT32_MAX) return p;
     const std::array<Vec3, 3> c = tree.canonical_corners(r.triangle);  // independent of triangle numbering
     return exact::closest_point(p, c[0], c[1], c[2]);
@@ -245,12 +248,12 @@ class Smoother {
         Vec3 s{0, 0, 0};
         const uint32_t b = iface_.vertex_quad_start[v], e = iface_.vertex_quad_start[v + 1];
         for (uint32_t i = b; i < e; ++i) s += centroid4(x, iface_.quads[iface_.vertex_quads[i]].v);
-        return project(iface_.vertex_object[v], (1.0 / (e - b)) * s);
+        return project(v, iface_.vertex_object[v], (1.0 / (e - b)) * s);
       }
       case Role::Crease: {
         const auto nb = crease_neighbours(static_cast<uint32_t>(v));
         const Vec3 p = 0.5 * (0.5 * (x[v] + x[nb[0]]) + 0.5 * (x[v] + x[nb[1]]));
-        return project(iface_.vertex_object[v], p);
+        return project(v, iface_.vertex_object[v], p);
       }
       case Role::BoxEdge: {
         const auto& nb = edge_nbrs_[v];
@@ -350,6 +353,7 @@ class Smoother {
   std::vector<uint32_t> hang_order_;
   std::vector<std::array<uint32_t, 2>> edge_nbrs_;
   std::vector<char> mark_;
+  mutable std::vector<uint32_t> hint_;  // per vertex, written only by that vertex's parallel task
 };
 
 }  // namespace
