@@ -6,6 +6,7 @@
 #include <array>
 #include <functional>
 
+#include "core/flat_map.h"
 #include "exact/point_triangle_distance.h"
 #include "octree/triangle_octree.h"
 #include "quality/jacobian.h"
@@ -76,7 +77,7 @@ class Smoother {
     // Quality gate: the scaled Jacobian of every hex at the current positions, kept up to date by the gate
     // (every hex whose corners change is in the next round's check list, and the last round undoes nothing),
     // so a step reads its "before" values and the mesh minimum instead of recomputing them.
-    std::vector<double> quality, before_quality;
+    std::vector<double> quality;
     if (options_.min_quality > 0) quality = all_qualities(m_.vertices);
     double floor = 0;
     for (int step = 0; step < options_.steps; ++step) {
@@ -91,16 +92,21 @@ class Smoother {
       }
       if (moved_list.empty()) break;
       ++stats_.steps_performed;
-      std::vector<uint32_t> touched = moved_list;
+      int64_t kept = static_cast<int64_t>(moved_list.size());
+      std::vector<uint32_t> touched = std::move(moved_list);
       for (uint32_t h : reset_hanging()) touched.push_back(h);
       std::vector<uint32_t> check = hexes_around(touched);
-      if (options_.min_quality > 0) {  // the scaled Jacobians before the step, for the optional quality gate
-        before_quality = quality;
+      std::vector<uint32_t>().swap(touched);
+      // The quality gate's bound per hex is min(floor, its value before the step): the floor, except for the
+      // few hexes already below it, whose before-values are kept aside (not a copy of every hex's value).
+      FlatMap<uint64_t, double, Hash64> below_floor(~uint64_t(0));
+      if (options_.min_quality > 0) {
         // The floor never goes below the mesh's minimum before the step: the minimum cannot decrease.
         floor = std::max(options_.min_quality,
                          quality.empty() ? 1.0 : *std::min_element(quality.begin(), quality.end()));
+        for (size_t e = 0; e < quality.size(); ++e)
+          if (quality[e] < floor) below_floor.try_emplace(e, quality[e]);
       }
-      int64_t kept = static_cast<int64_t>(moved_list.size());
       for (;;) {
         std::vector<char> bad(check.size());
         tbb::parallel_for(size_t(0), check.size(), [&](size_t i) {
@@ -109,7 +115,8 @@ class Smoother {
           if (!bad[i] && options_.min_quality > 0) {
             const double q = scaled_jacobian(x);
             quality[check[i]] = q;
-            bad[i] = q < std::min(floor, before_quality[check[i]]);
+            const double* before = below_floor.find(check[i]);
+            bad[i] = q < (before ? *before : floor);
           }
         });
         std::vector<uint32_t> undone;
@@ -149,8 +156,15 @@ class Smoother {
             box_quads_.push_back({q, 2 * a + s});
         }
       }
-    v2b_ = build_csr(n, box_quads_.size(), [&](size_t i, auto emit) {
-      for (uint32_t v : box_quads_[i].first) emit(v);
+    // Box vertices get dense indices (a few per thousand vertices): their tables are not sized per vertex.
+    for (size_t v = 0; v < n; ++v)
+      for (int a = 0; a < 3; ++a)
+        if (plane_of(static_cast<uint32_t>(v), a) >= 0) {
+          box_vertices_.push_back(static_cast<uint32_t>(v));
+          break;
+        }
+    v2b_ = build_csr(box_vertices_.size(), box_quads_.size(), [&](size_t i, auto emit) {
+      for (uint32_t v : box_quads_[i].first) emit(box_index(v));
     });
     std::vector<char> used(n, 0);
     for (const Hex& h : m_.hexes)
@@ -174,7 +188,7 @@ class Smoother {
       } else ++stats_.volume_vertices;
     }
     // Box-edge neighbours: hex-edge neighbours on the same box edge.
-    edge_nbrs_.assign(n, {UINT32_MAX, UINT32_MAX});
+    edge_nbrs_.assign(box_vertices_.size(), {UINT32_MAX, UINT32_MAX});
     for (const Hex& h : m_.hexes)
       for (const auto& e : kHexEdges)
         for (int k = 0; k < 2; ++k) {
@@ -184,13 +198,14 @@ class Smoother {
           for (int ax = 0; ax < 3; ++ax)
             if (ax != axis_[a] && m_.vertices[b][ax] != m_.vertices[a][ax]) same = false;
           if (!same) continue;
-          auto& s = edge_nbrs_[a];
+          auto& s = edge_nbrs_[box_index(a)];
           if (s[0] == b || s[1] == b) continue;
           if (s[0] == UINT32_MAX) s[0] = b;
           else if (s[1] == UINT32_MAX) s[1] = b;
         }
     for (size_t v = 0; v < n; ++v)
-      if (role_[v] == Role::BoxEdge && edge_nbrs_[v][1] == UINT32_MAX) role_[v] = Role::Fixed;
+      if (role_[v] == Role::BoxEdge && edge_nbrs_[box_index(static_cast<uint32_t>(v))][1] == UINT32_MAX)
+        role_[v] = Role::Fixed;
     // Hanging nodes in dependency order (masters first).
     std::vector<char> state(m_.hanging.size(), 0);
     std::function<void(size_t)> visit = [&](size_t i) {
@@ -202,6 +217,10 @@ class Smoother {
       hang_order_.push_back(static_cast<uint32_t>(i));
     };
     for (size_t i = 0; i < m_.hanging.size(); ++i) visit(i);
+  }
+
+  size_t box_index(uint32_t v) const {
+    return static_cast<size_t>(std::lower_bound(box_vertices_.begin(), box_vertices_.end(), v) - box_vertices_.begin());
   }
 
   // Interface-edge neighbours of v that are tagged edge or corner (on v's object's interface).
@@ -256,7 +275,7 @@ class Smoother {
         return project(v, iface_.vertex_object[v], p);
       }
       case Role::BoxEdge: {
-        const auto& nb = edge_nbrs_[v];
+        const auto& nb = edge_nbrs_[box_index(static_cast<uint32_t>(v))];
         Vec3 p = 0.5 * x[v] + 0.25 * (x[nb[0]] + x[nb[1]]);
         for (int a = 0; a < 3; ++a)
           if (a != axis_[v]) p[a] = x[v][a];  // exactly on the box edge
@@ -266,7 +285,7 @@ class Smoother {
         Vec3 s{0, 0, 0};
         int count = 0;
         const int plane = 2 * axis_[v] + (x[v][axis_[v]] == domain_.hi[axis_[v]]);
-        auto [b, e] = v2b_.of(v);
+        auto [b, e] = v2b_.of(box_index(static_cast<uint32_t>(v)));
         for (auto it = b; it != e; ++it)
           if (box_quads_[*it].second == plane) s += centroid4(x, box_quads_[*it].first), ++count;
         if (!count) return x[v];
@@ -351,7 +370,8 @@ class Smoother {
   std::vector<uint8_t> axis_;
   std::vector<int32_t> hang_of_;
   std::vector<uint32_t> hang_order_;
-  std::vector<std::array<uint32_t, 2>> edge_nbrs_;
+  std::vector<uint32_t> box_vertices_;  // ascending: vertices on a box plane
+  std::vector<std::array<uint32_t, 2>> edge_nbrs_;  // per box vertex
   std::vector<char> mark_;
   mutable std::vector<uint32_t> hint_;  // per vertex, written only by that vertex's parallel task
 };
