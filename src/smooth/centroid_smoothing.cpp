@@ -55,7 +55,9 @@ class Smoother {
       for (uint32_t v : m_.hexes[e]) emit(v);
     });
     classify();
-    hint_.assign(n, UINT32_MAX);
+    for (size_t v = 0; v < n; ++v)
+      if (iface_.vertex_object[v] >= 0) iface_vertices_.push_back(static_cast<uint32_t>(v));
+    hint_.assign(iface_vertices_.size(), UINT32_MAX);
   }
 
   void run() {
@@ -139,8 +141,13 @@ class Smoother {
     const size_t n = m_.vertices.size();
     role_.assign(n, Role::Volume);
     axis_.assign(n, 0);
-    hang_of_.assign(n, -1);
-    for (size_t i = 0; i < m_.hanging.size(); ++i) hang_of_[m_.hanging[i].vertex] = static_cast<int32_t>(i);
+    // The final split lists hanging nodes by ascending vertex: found by binary search; a table otherwise.
+    bool ascending = true;
+    for (size_t i = 1; i < m_.hanging.size(); ++i) ascending &= m_.hanging[i - 1].vertex < m_.hanging[i].vertex;
+    if (!ascending) {
+      hang_table_.assign(n, -1);
+      for (size_t i = 0; i < m_.hanging.size(); ++i) hang_table_[m_.hanging[i].vertex] = static_cast<int32_t>(i);
+    }
     // Box quads: hex faces whose 4 vertices lie on one box plane (plane id 2*axis + side).
     auto plane_of = [&](uint32_t v, int axis) {
       const double c = m_.vertices[v][axis];
@@ -175,7 +182,7 @@ class Smoother {
         if (plane_of(static_cast<uint32_t>(v), a) >= 0) ++on, fixed_axis = a;
         else free_axis = a;
       if (!used[v]) role_[v] = Role::Fixed;
-      else if (hang_of_[v] >= 0) role_[v] = Role::Hanging, ++stats_.hanging_vertices;
+      else if (hang_of(static_cast<uint32_t>(v)) >= 0) role_[v] = Role::Hanging, ++stats_.hanging_vertices;
       else if (on == 3) role_[v] = Role::Fixed, ++stats_.box_vertices;
       else if (on == 2) role_[v] = Role::BoxEdge, axis_[v] = static_cast<uint8_t>(free_axis), ++stats_.box_vertices;
       else if (on == 1) role_[v] = Role::BoxFace, axis_[v] = static_cast<uint8_t>(fixed_axis), ++stats_.box_vertices;
@@ -213,7 +220,7 @@ class Smoother {
       state[i] = 1;
       const HangingNode& h = m_.hanging[i];
       for (int k = 0; k < h.kind; ++k)
-        if (hang_of_[h.masters[k]] >= 0) visit(hang_of_[h.masters[k]]);
+        if (hang_of(h.masters[k]) >= 0) visit(hang_of(h.masters[k]));
       hang_order_.push_back(static_cast<uint32_t>(i));
     };
     for (size_t i = 0; i < m_.hanging.size(); ++i) visit(i);
@@ -242,8 +249,9 @@ class Smoother {
   Vec3 project(size_t v, int object, const Vec3& p) const {
     if (!options_.project || object < 0) return p;
     const TriangleOctree& tree = surfaces_.octree(object);
-    const NearestResult r = tree.nearest(p, hint_[v]);
-    hint_[v] = r.triangle;
+    uint32_t& hint = hint_[std::lower_bound(iface_vertices_.begin(), iface_vertices_.end(), v) - iface_vertices_.begin()];
+    const NearestResult r = tree.nearest(p, hint);
+    hint = r.triangle;
     if (r.triangle == UINT32_MAX) return p;
     const std::array<Vec3, 3> c = tree.canonical_corners(r.triangle);  // independent of triangle numbering
     return exact::closest_point(p, c[0], c[1], c[2]);
@@ -310,8 +318,9 @@ class Smoother {
 
   // Undoes the moved vertices u depends on: u itself, or the masters of a hanging node, recursively.
   void undo_roots(uint32_t u, const std::vector<Vec3>& old, std::vector<char>& moved, std::vector<uint32_t>& undone) {
-    if (hang_of_[u] >= 0) {
-      const HangingNode& h = m_.hanging[hang_of_[u]];
+    // Equivalent to hang_of(u) >= 0: a used hanging node has the Hanging role (unused ones are Fixed).
+    if (role_[u] == Role::Hanging || (role_[u] == Role::Fixed && hang_of(u) >= 0)) {
+      const HangingNode& h = m_.hanging[hang_of(u)];
       for (int k = 0; k < h.kind; ++k) undo_roots(h.masters[k], old, moved, undone);
       return;
     }
@@ -368,12 +377,19 @@ class Smoother {
   std::vector<std::pair<std::array<uint32_t, 4>, int>> box_quads_;
   std::vector<Role> role_;
   std::vector<uint8_t> axis_;
-  std::vector<int32_t> hang_of_;
+  std::vector<int32_t> hang_table_;  // per vertex, only when the hanging list is not ascending
+  int32_t hang_of(uint32_t v) const {
+    if (!hang_table_.empty()) return hang_table_[v];
+    const auto it = std::lower_bound(m_.hanging.begin(), m_.hanging.end(), v,
+                                     [](const HangingNode& h, uint32_t x) { return h.vertex < x; });
+    return it != m_.hanging.end() && it->vertex == v ? static_cast<int32_t>(it - m_.hanging.begin()) : -1;
+  }
   std::vector<uint32_t> hang_order_;
   std::vector<uint32_t> box_vertices_;  // ascending: vertices on a box plane
   std::vector<std::array<uint32_t, 2>> edge_nbrs_;  // per box vertex
   std::vector<char> mark_;
-  mutable std::vector<uint32_t> hint_;  // per vertex, written only by that vertex's parallel task
+  std::vector<uint32_t> iface_vertices_;  // ascending
+  mutable std::vector<uint32_t> hint_;    // per interface vertex, written only by that vertex's parallel task
 };
 
 }  // namespace

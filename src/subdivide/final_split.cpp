@@ -44,6 +44,15 @@ struct SmallFaceHash {
   }
 };
 
+// A derived face of at most 4 ids, sorted, padded with UINT32_MAX (a face has >= 3 ids: never all padding).
+using Quad4 = std::array<uint32_t, 4>;
+const Quad4 kNoQuad = {UINT32_MAX, UINT32_MAX, UINT32_MAX, UINT32_MAX};
+struct Quad4Hash {
+  size_t operator()(const Quad4& q) const {
+    return mix64((uint64_t(q[0]) << 32 | q[1]) ^ mix64(uint64_t(q[2]) << 32 | q[3]));
+  }
+};
+
 bool hex_positive(const std::vector<Vec3>& x, const Hex& h) {
   for (int c = 0; c < 8; ++c) {
     const auto& n = kCornerNeighbours[c];
@@ -64,7 +73,16 @@ class MeshAssembler {
     decide_ambiguous_faces();
     for (int32_t leaf : tree_.leaves()) split_leaf(tree_.cells()[leaf]);
     if (plain_case_cells_) stats_.cases["0"] += plain_case_cells_;
+    release_split_maps();  // before the hanging-node search: only the lattice ids are read from here on
     find_hanging_nodes();
+    // The mesh leaves without its growth slack (the copies fit in what the lattice maps held).
+    release(lattice_ids_, decltype(lattice_ids_){kNoKey});
+    decltype(lattice_boxes_)().swap(lattice_boxes_);
+    mesh_.hexes.shrink_to_fit();
+    mesh_.region.shrink_to_fit();
+    mesh_.level.shrink_to_fit();
+    mesh_.vertices.shrink_to_fit();
+    mesh_.hanging.shrink_to_fit();
     return std::move(mesh_);
   }
 
@@ -80,6 +98,17 @@ class MeshAssembler {
     id = *found;
     return true;
   }
+  template <class Map>
+  static void release(Map& map, Map empty) { std::swap(map, empty); }
+  void release_split_maps() {
+    release(edge_ids_, decltype(edge_ids_){{kNoKey, kNoKey}});
+    release(derived_edges_, decltype(derived_edges_){kNoKey});
+    release(derived_quads_, decltype(derived_quads_){kNoQuad});
+    release(derived_faces_, decltype(derived_faces_){SmallFace{{}, UINT32_MAX}});
+    release(face_decision_, decltype(face_decision_){{kNoKey, kNoKey}});
+    decltype(derived_faces_large_)().swap(derived_faces_large_);
+  }
+
   uint32_t add_vertex(const Vec3& p) {
     mesh_.vertices.push_back(p);
     return static_cast<uint32_t>(mesh_.vertices.size() - 1);
@@ -418,6 +447,15 @@ class MeshAssembler {
       if (fresh) it->second = add_vertex(average(face));
       return it->second;
     }
+    if (!face.empty() && face.size() <= 4) {  // most derived faces: a 16-byte key (padded with UINT32_MAX, never an id)
+      Quad4 key;
+      key.fill(UINT32_MAX);
+      std::copy(face.begin(), face.end(), key.begin());
+      std::sort(key.begin(), key.begin() + face.size());
+      auto [id, fresh] = derived_quads_.try_emplace(key, 0);
+      if (fresh) *id = add_vertex(average(face));
+      return *id;
+    }
     SmallFace key{};
     key.n = static_cast<uint32_t>(face.size());
     std::copy(face.begin(), face.end(), key.ids.begin());
@@ -558,7 +596,8 @@ class MeshAssembler {
   FlatMap<uint64_t, uint32_t, Hash64> lattice_ids_{kNoKey};
   FlatMap<Key2, uint32_t, HashPair64> edge_ids_{{kNoKey, kNoKey}};
   FlatMap<uint64_t, uint32_t, Hash64> derived_edges_{kNoKey};  // (a << 32) | b, a <= b
-  FlatMap<SmallFace, uint32_t, SmallFaceHash> derived_faces_{SmallFace{{}, UINT32_MAX}};
+  FlatMap<Quad4, uint32_t, Quad4Hash> derived_quads_{kNoQuad};                    // faces of <= 4 ids
+  FlatMap<SmallFace, uint32_t, SmallFaceHash> derived_faces_{SmallFace{{}, UINT32_MAX}};  // 5 to kMax ids
   std::unordered_map<std::vector<uint32_t>, uint32_t, VectorHash> derived_faces_large_;
   std::vector<std::pair<LatticeIndex, uint32_t>> lattice_boxes_;
   FlatMap<Key2, int8_t, HashPair64> face_decision_{{kNoKey, kNoKey}};
