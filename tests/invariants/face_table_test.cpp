@@ -189,6 +189,37 @@ Sign gmp_det2(double a0, double a1, double b0, double b1, double c0, double c1, 
   return sgn(v) > 0 ? Sign::Positive : sgn(v) < 0 ? Sign::Negative : Sign::Zero;
 }
 
+// The groups whose hexes differ in region, as (key, slots in order): the interface builders read only these.
+std::vector<std::pair<FaceKey, std::vector<uint32_t>>> region_changing_groups(const HexMesh& mesh, const FaceTable& t) {
+  std::vector<std::pair<FaceKey, std::vector<uint32_t>>> out;
+  t.for_each_group([&](const FaceTable::Group& g) {
+    std::vector<uint32_t> slots;
+    bool differ = false;
+    for (uint32_t i = g.begin; i < g.end; ++i) {
+      slots.push_back(t.entries()[i].slot);
+      differ |= mesh.region[t.entries()[i].hex()] != mesh.region[t.entries()[g.begin].hex()];
+    }
+    if (differ) out.push_back({t.key(g), slots});
+  });
+  return out;
+}
+
+TEST(FaceTable, RegionBoundaryFilterKeepsEveryRegionChangingGroup) {
+  HexMesh mesh = grid(6, 2);
+  // Regions beyond a box: a second object touching the first along a face, and a lone hex of region 3.
+  std::mt19937 rng(7);
+  for (size_t e = 0; e < mesh.hexes.size(); ++e)
+    if (rng() % 9 == 0) mesh.region[e] = 2 + static_cast<int>(rng() % 2);
+  const FaceTable all(mesh), filtered(mesh, FaceTable::Faces::RegionBoundaries);
+  const auto expected = region_changing_groups(mesh, all);
+  ASSERT_GT(expected.size(), 50u);
+  EXPECT_EQ(region_changing_groups(mesh, filtered), expected);
+  EXPECT_LT(filtered.entries().size(), all.entries().size());
+  // Without regions the filter keeps every face.
+  mesh.region.clear();
+  EXPECT_EQ(FaceTable(mesh, FaceTable::Faces::RegionBoundaries).entries().size(), all.entries().size());
+}
+
 TEST(ErrorFree, Det2AgreesWithGmpWheneverItAnswers) {
   std::mt19937_64 rng(3);
   std::uniform_int_distribution<int> small(-64, 64);
