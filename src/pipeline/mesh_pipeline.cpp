@@ -39,7 +39,7 @@ class Stopwatch {
 SurfaceMesh interface_triangles(const HexMesh& mesh) {
   std::vector<uint32_t> slots;  // hex * 6 + face
   {
-    const FaceTable faces(mesh);
+    const FaceTable faces(mesh, FaceTable::Faces::RegionBoundaries);
     faces.for_each_group([&](const FaceTable::Group& g) {
       const int first_region = mesh.region[faces.entries()[g.begin].hex()];
       for (uint32_t i = g.begin + 1; i < g.end; ++i)
@@ -84,7 +84,7 @@ void measure_accuracy(const PipelineInput& input, const SurfaceIndex& surfaces, 
   result.max_distance_mesh_to_surface = parallel_max(iface.vertices.size(), result.max_distance_mesh_to_surface,
                                                      [&](size_t v) { return surfaces.distance(iface.vertices[v]); });
   if (iface.triangles.empty()) return;
-  const TriangleOctree tree(iface, result.domain, 12);
+  const TriangleOctree tree(iface, result.domain, 12, 32);
   for (const SurfaceObject& o : input.objects)
     result.max_distance_surface_to_mesh =
         parallel_max(o.mesh.vertices.size(), result.max_distance_surface_to_mesh,
@@ -197,6 +197,7 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
     if (options.features.enabled && options.features.capture)
       tags = capture_features(result.mesh, iface, curves, result.tolerance.rounded, options.smooth.min_quality,
                               result.capture);
+    clock.lap("features");  // interface quads, feature tags and capture (tools/bench shows the stages apart)
     smooth_mesh(result.mesh, input.domain, iface, tags, surfaces, options.smooth, result.smoothing, curves);
     clock.lap("smoothing");
     if (options.optimise.sweeps > 0) {

@@ -7,10 +7,10 @@
 #include <functional>
 #include <map>
 
+#include "core/flat_map.h"
 #include "exact/point_triangle_distance.h"
 #include "octree/triangle_octree.h"
 #include "quality/jacobian.h"
-#include "smooth/surface_projection.h"
 
 namespace hexref {
 
@@ -58,6 +58,9 @@ class Smoother {
       for (uint32_t v : m_.hexes[e]) emit(v);
     });
     classify();
+    for (size_t v = 0; v < n; ++v)
+      if (iface_.vertex_object[v] >= 0) iface_vertices_.push_back(static_cast<uint32_t>(v));
+    hint_.assign(iface_vertices_.size(), UINT32_MAX);
   }
 
   void run() {
@@ -65,43 +68,51 @@ class Smoother {
     const size_t n = m_.vertices.size();
     // Hanging nodes are re-set with this file's formula first, so that undoing their masters restores them
     // bit-exactly; they were within rounding of it already.
-    const std::vector<Vec3> original = m_.vertices;
-    std::vector<uint32_t> changed = reset_hanging();
-    if (!hexes_valid(hexes_around(changed))) {
-      m_.vertices = original;
-      stats_.hanging_reset_inverted = true;
-      return;
+    {
+      const std::vector<Vec3> original = m_.vertices;  // freed before the steps (peak memory)
+      std::vector<uint32_t> changed = reset_hanging();
+      if (!hexes_valid(hexes_around(changed))) {
+        m_.vertices = original;
+        stats_.hanging_reset_inverted = true;
+        return;
+      }
     }
     snap_feature_corners();
-    std::vector<Vec3> next(n);
+    std::vector<Vec3> old;  // the positions before the step, one buffer for every step
     std::vector<char> moved(n);
-    std::vector<double> before_quality;
+    // Quality gate: the scaled Jacobian of every hex at the current positions, kept up to date by the gate
+    // (every hex whose corners change is in the next round's check list, and the last round undoes nothing),
+    // so a step reads its "before" values and the mesh minimum instead of recomputing them.
+    std::vector<double> quality;
+    if (options_.min_quality > 0) quality = all_qualities(m_.vertices);
     double floor = 0;
     for (int step = 0; step < options_.steps; ++step) {
-      const std::vector<Vec3> old = m_.vertices;
-      tbb::parallel_for(size_t(0), n, [&](size_t v) { next[v] = new_position(old, v); });
+      old = m_.vertices;
+      // Jacobi: new positions read `old` only, so they are written in place (no third array).
+      tbb::parallel_for(size_t(0), n, [&](size_t v) { m_.vertices[v] = new_position(old, v); });
       std::vector<uint32_t> moved_list;
       for (size_t v = 0; v < n; ++v) {
-        moved[v] = !(next[v] == old[v]);
-        if (moved[v]) moved_list.push_back(static_cast<uint32_t>(v)), m_.vertices[v] = next[v];
+        moved[v] = !(m_.vertices[v] == old[v]);
+        if (moved[v]) moved_list.push_back(static_cast<uint32_t>(v));
+        else m_.vertices[v] = old[v];  // bit-exact old value when equal (-0.0 == 0.0)
       }
       if (moved_list.empty()) break;
       ++stats_.steps_performed;
-      std::vector<uint32_t> touched = moved_list;
+      int64_t kept = static_cast<int64_t>(moved_list.size());
+      std::vector<uint32_t> touched = std::move(moved_list);
       for (uint32_t h : reset_hanging()) touched.push_back(h);
       std::vector<uint32_t> check = hexes_around(touched);
-      if (options_.min_quality > 0) {  // the scaled Jacobians before the step, for the optional quality gate
-        // Later gate rounds check subsets of these hexes (those around undone vertices and their hanging nodes).
-        before_quality.resize(m_.hexes.size());
-        tbb::parallel_for(size_t(0), check.size(), [&](size_t i) {
-          HexPoints x;
-          for (int k = 0; k < 8; ++k) x[k] = old[m_.hexes[check[i]][k]];
-          before_quality[check[i]] = scaled_jacobian(x);
-        });
+      std::vector<uint32_t>().swap(touched);
+      // The quality gate's bound per hex is min(floor, its value before the step): the floor, except for the
+      // few hexes already below it, whose before-values are kept aside (not a copy of every hex's value).
+      FlatMap<uint64_t, double, Hash64> below_floor(~uint64_t(0));
+      if (options_.min_quality > 0) {
         // The floor never goes below the mesh's minimum before the step: the minimum cannot decrease.
-        floor = std::max(options_.min_quality, global_min(old));
+        floor = std::max(options_.min_quality,
+                         quality.empty() ? 1.0 : *std::min_element(quality.begin(), quality.end()));
+        for (size_t e = 0; e < quality.size(); ++e)
+          if (quality[e] < floor) below_floor.try_emplace(e, quality[e]);
       }
-      int64_t kept = static_cast<int64_t>(moved_list.size());
       for (;;) {
         std::vector<char> bad(check.size());
         tbb::parallel_for(size_t(0), check.size(), [&](size_t i) {
@@ -109,7 +120,9 @@ class Smoother {
           bad[i] = !corners_positive_exact(x);
           if (!bad[i] && options_.min_quality > 0) {
             const double q = scaled_jacobian(x);
-            bad[i] = q < std::min(floor, before_quality[check[i]]);
+            quality[check[i]] = q;
+            const double* before = below_floor.find(check[i]);
+            bad[i] = q < (before ? *before : floor);
           }
         });
         std::vector<uint32_t> undone;
@@ -132,8 +145,13 @@ class Smoother {
     const size_t n = m_.vertices.size();
     role_.assign(n, Role::Volume);
     axis_.assign(n, 0);
-    hang_of_.assign(n, -1);
-    for (size_t i = 0; i < m_.hanging.size(); ++i) hang_of_[m_.hanging[i].vertex] = static_cast<int32_t>(i);
+    // The final split lists hanging nodes by ascending vertex: found by binary search; a table otherwise.
+    bool ascending = true;
+    for (size_t i = 1; i < m_.hanging.size(); ++i) ascending &= m_.hanging[i - 1].vertex < m_.hanging[i].vertex;
+    if (!ascending) {
+      hang_table_.assign(n, -1);
+      for (size_t i = 0; i < m_.hanging.size(); ++i) hang_table_[m_.hanging[i].vertex] = static_cast<int32_t>(i);
+    }
     // Box quads: hex faces whose 4 vertices lie on one box plane (plane id 2*axis + side).
     auto plane_of = [&](uint32_t v, int axis) {
       const double c = m_.vertices[v][axis];
@@ -149,8 +167,15 @@ class Smoother {
             box_quads_.push_back({q, 2 * a + s});
         }
       }
-    v2b_ = build_csr(n, box_quads_.size(), [&](size_t i, auto emit) {
-      for (uint32_t v : box_quads_[i].first) emit(v);
+    // Box vertices get dense indices (a few per thousand vertices): their tables are not sized per vertex.
+    for (size_t v = 0; v < n; ++v)
+      for (int a = 0; a < 3; ++a)
+        if (plane_of(static_cast<uint32_t>(v), a) >= 0) {
+          box_vertices_.push_back(static_cast<uint32_t>(v));
+          break;
+        }
+    v2b_ = build_csr(box_vertices_.size(), box_quads_.size(), [&](size_t i, auto emit) {
+      for (uint32_t v : box_quads_[i].first) emit(box_index(v));
     });
     std::vector<char> used(n, 0);
     for (const Hex& h : m_.hexes)
@@ -161,7 +186,7 @@ class Smoother {
         if (plane_of(static_cast<uint32_t>(v), a) >= 0) ++on, fixed_axis = a;
         else free_axis = a;
       if (!used[v]) role_[v] = Role::Fixed;
-      else if (hang_of_[v] >= 0) role_[v] = Role::Hanging, ++stats_.hanging_vertices;
+      else if (hang_of(static_cast<uint32_t>(v)) >= 0) role_[v] = Role::Hanging, ++stats_.hanging_vertices;
       else if (on == 3) role_[v] = Role::Fixed, ++stats_.box_vertices;
       else if (on == 2) role_[v] = Role::BoxEdge, axis_[v] = static_cast<uint8_t>(free_axis), ++stats_.box_vertices;
       else if (on == 1) role_[v] = Role::BoxFace, axis_[v] = static_cast<uint8_t>(fixed_axis), ++stats_.box_vertices;
@@ -174,7 +199,7 @@ class Smoother {
       } else ++stats_.volume_vertices;
     }
     // Box-edge neighbours: hex-edge neighbours on the same box edge.
-    edge_nbrs_.assign(n, {UINT32_MAX, UINT32_MAX});
+    edge_nbrs_.assign(box_vertices_.size(), {UINT32_MAX, UINT32_MAX});
     for (const Hex& h : m_.hexes)
       for (const auto& e : kHexEdges)
         for (int k = 0; k < 2; ++k) {
@@ -184,13 +209,14 @@ class Smoother {
           for (int ax = 0; ax < 3; ++ax)
             if (ax != axis_[a] && m_.vertices[b][ax] != m_.vertices[a][ax]) same = false;
           if (!same) continue;
-          auto& s = edge_nbrs_[a];
+          auto& s = edge_nbrs_[box_index(a)];
           if (s[0] == b || s[1] == b) continue;
           if (s[0] == UINT32_MAX) s[0] = b;
           else if (s[1] == UINT32_MAX) s[1] = b;
         }
     for (size_t v = 0; v < n; ++v)
-      if (role_[v] == Role::BoxEdge && edge_nbrs_[v][1] == UINT32_MAX) role_[v] = Role::Fixed;
+      if (role_[v] == Role::BoxEdge && edge_nbrs_[box_index(static_cast<uint32_t>(v))][1] == UINT32_MAX)
+        role_[v] = Role::Fixed;
     // Hanging nodes in dependency order (masters first).
     std::vector<char> state(m_.hanging.size(), 0);
     std::function<void(size_t)> visit = [&](size_t i) {
@@ -198,10 +224,14 @@ class Smoother {
       state[i] = 1;
       const HangingNode& h = m_.hanging[i];
       for (int k = 0; k < h.kind; ++k)
-        if (hang_of_[h.masters[k]] >= 0) visit(hang_of_[h.masters[k]]);
+        if (hang_of(h.masters[k]) >= 0) visit(hang_of(h.masters[k]));
       hang_order_.push_back(static_cast<uint32_t>(i));
     };
     for (size_t i = 0; i < m_.hanging.size(); ++i) visit(i);
+  }
+
+  size_t box_index(uint32_t v) const {
+    return static_cast<size_t>(std::lower_bound(box_vertices_.begin(), box_vertices_.end(), v) - box_vertices_.begin());
   }
 
   // Interface-edge neighbours of v that are tagged edge or corner (on v's object's interface).
@@ -219,8 +249,16 @@ class Smoother {
     return out;
   }
 
-  Vec3 project(int object, const Vec3& p) const {
-    return options_.project ? project_onto_surface(surfaces_, object, p) : p;
+  // v's last nearest triangle seeds the search (the same answer, found with less pruning work).
+  Vec3 project(size_t v, int object, const Vec3& p) const {
+    if (!options_.project || object < 0) return p;
+    const TriangleOctree& tree = surfaces_.octree(object);
+    uint32_t& hint = hint_[std::lower_bound(iface_vertices_.begin(), iface_vertices_.end(), v) - iface_vertices_.begin()];
+    const NearestResult r = tree.nearest(p, hint);
+    hint = r.triangle;
+    if (r.triangle == UINT32_MAX) return p;
+    const std::array<Vec3, 3> c = tree.canonical_corners(r.triangle);  // independent of triangle numbering
+    return exact::closest_point(p, c[0], c[1], c[2]);
   }
 
   Vec3 new_position(const std::vector<Vec3>& x, size_t v) const {
@@ -241,7 +279,7 @@ class Smoother {
         Vec3 s{0, 0, 0};
         const uint32_t b = iface_.vertex_quad_start[v], e = iface_.vertex_quad_start[v + 1];
         for (uint32_t i = b; i < e; ++i) s += centroid4(x, iface_.quads[iface_.vertex_quads[i]].v);
-        return project(iface_.vertex_object[v], (1.0 / (e - b)) * s);
+        return project(v, iface_.vertex_object[v], (1.0 / (e - b)) * s);
       }
       case Role::Crease: {
         const auto nb = crease_neighbours(static_cast<uint32_t>(v));
@@ -250,10 +288,10 @@ class Smoother {
         Vec3 on_curve;
         if (options_.project && object < static_cast<int>(curves_.size()) && curves_[object].nearest_point(p, on_curve))
           return on_curve;
-        return project(object, p);
+        return project(v, object, p);
       }
       case Role::BoxEdge: {
-        const auto& nb = edge_nbrs_[v];
+        const auto& nb = edge_nbrs_[box_index(static_cast<uint32_t>(v))];
         Vec3 p = 0.5 * x[v] + 0.25 * (x[nb[0]] + x[nb[1]]);
         for (int a = 0; a < 3; ++a)
           if (a != axis_[v]) p[a] = x[v][a];  // exactly on the box edge
@@ -263,7 +301,7 @@ class Smoother {
         Vec3 s{0, 0, 0};
         int count = 0;
         const int plane = 2 * axis_[v] + (x[v][axis_[v]] == domain_.hi[axis_[v]]);
-        auto [b, e] = v2b_.of(v);
+        auto [b, e] = v2b_.of(box_index(static_cast<uint32_t>(v)));
         for (auto it = b; it != e; ++it)
           if (box_quads_[*it].second == plane) s += centroid4(x, box_quads_[*it].first), ++count;
         if (!count) return x[v];
@@ -322,8 +360,9 @@ class Smoother {
 
   // Undoes the moved vertices u depends on: u itself, or the masters of a hanging node, recursively.
   void undo_roots(uint32_t u, const std::vector<Vec3>& old, std::vector<char>& moved, std::vector<uint32_t>& undone) {
-    if (hang_of_[u] >= 0) {
-      const HangingNode& h = m_.hanging[hang_of_[u]];
+    // Equivalent to hang_of(u) >= 0: a used hanging node has the Hanging role (unused ones are Fixed).
+    if (role_[u] == Role::Hanging || (role_[u] == Role::Fixed && hang_of(u) >= 0)) {
+      const HangingNode& h = m_.hanging[hang_of(u)];
       for (int k = 0; k < h.kind; ++k) undo_roots(h.masters[k], old, moved, undone);
       return;
     }
@@ -341,19 +380,26 @@ class Smoother {
       for (auto it = b; it != e; ++it)
         if (!mark_[*it]) mark_[*it] = 1, out.push_back(*it);
     }
-    for (uint32_t h : out) mark_[h] = 0;
-    std::sort(out.begin(), out.end());
+    if (out.size() * 16 < m_.hexes.size()) {
+      for (uint32_t h : out) mark_[h] = 0;
+      std::sort(out.begin(), out.end());
+      return out;
+    }
+    // Most hexes marked (the first gate round): the ascending list by a scan, not a sort.
+    size_t k = 0;
+    for (size_t h = 0; h < mark_.size(); ++h)
+      if (mark_[h]) mark_[h] = 0, out[k++] = static_cast<uint32_t>(h);
     return out;
   }
 
-  double global_min(const std::vector<Vec3>& x) const {
+  std::vector<double> all_qualities(const std::vector<Vec3>& x) const {
     std::vector<double> q(m_.hexes.size());
     tbb::parallel_for(size_t(0), m_.hexes.size(), [&](size_t e) {
       HexPoints p;
       for (int k = 0; k < 8; ++k) p[k] = x[m_.hexes[e][k]];
       q[e] = scaled_jacobian(p);
     });
-    return q.empty() ? 1.0 : *std::min_element(q.begin(), q.end());
+    return q;
   }
 
   bool hexes_valid(const std::vector<uint32_t>& hexes) const {
@@ -374,10 +420,19 @@ class Smoother {
   std::vector<std::pair<std::array<uint32_t, 4>, int>> box_quads_;
   std::vector<Role> role_;
   std::vector<uint8_t> axis_;
-  std::vector<int32_t> hang_of_;
+  std::vector<int32_t> hang_table_;  // per vertex, only when the hanging list is not ascending
+  int32_t hang_of(uint32_t v) const {
+    if (!hang_table_.empty()) return hang_table_[v];
+    const auto it = std::lower_bound(m_.hanging.begin(), m_.hanging.end(), v,
+                                     [](const HangingNode& h, uint32_t x) { return h.vertex < x; });
+    return it != m_.hanging.end() && it->vertex == v ? static_cast<int32_t>(it - m_.hanging.begin()) : -1;
+  }
   std::vector<uint32_t> hang_order_;
-  std::vector<std::array<uint32_t, 2>> edge_nbrs_;
+  std::vector<uint32_t> box_vertices_;  // ascending: vertices on a box plane
+  std::vector<std::array<uint32_t, 2>> edge_nbrs_;  // per box vertex
   std::vector<char> mark_;
+  std::vector<uint32_t> iface_vertices_;  // ascending
+  mutable std::vector<uint32_t> hint_;    // per interface vertex, written only by that vertex's parallel task
 };
 
 }  // namespace
