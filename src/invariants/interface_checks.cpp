@@ -114,7 +114,8 @@ InvariantReport check_interfaces(const HexMesh& mesh, const std::vector<int>& pa
   std::vector<std::vector<Quad>> quads(objects);
   {
     // A face seen by two or more hexes joins its first and last hex; the quad keeps its first hex's order.
-    const FaceTable faces(mesh, FaceTable::Faces::RegionBoundaries);
+    // On a non-box domain the open boundary is interface too, so every face is needed there.
+    const FaceTable faces(mesh, open_boundary_is_exterior ? FaceTable::Faces::All : FaceTable::Faces::RegionBoundaries);
     faces.for_each_group([&](const FaceTable::Group& g) {
       if (g.size() < 2 && !open_boundary_is_exterior) return;
       const FaceTable::Entry& first = faces.entries()[g.begin];

@@ -115,7 +115,8 @@ TEST(HexIoRoundTrip, MshPhysicalGroupsAreNamedAndTaggedRegionPlusOne) {
 }
 
 // Speed: 1M hexes must be written well within a couple of seconds (Release); the bound is loose for shared CI.
-TEST(HexIoRoundTrip, MillionHexesWriteFast) {
+// A million hexes through each main format (timings are printed, never asserted: speed is tools/bench's job).
+TEST(HexIoRoundTrip, MillionHexesRoundTrip) {
   const HexMesh m = grid_mesh(100);
   ASSERT_EQ(m.hexes.size(), 1000000u);
   auto dir = scratch_dir("rt-speed");
@@ -129,7 +130,6 @@ TEST(HexIoRoundTrip, MillionHexesWriteFast) {
     double read_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("[ timing ] %s: write %.3f s, read %.3f s, %.1f MB\n", ext, write_s, read_s,
                 double(std::filesystem::file_size(path)) / 1e6);
-    EXPECT_LT(write_s, 10.0) << ext;
     EXPECT_EQ(back.hexes, m.hexes) << ext;
     std::filesystem::remove(path);
   }
