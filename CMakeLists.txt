@@ -39,6 +39,7 @@ find_library(GMP_LIBRARY gmp REQUIRED)
 find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
 find_library(TETGEN_LIBRARY tet REQUIRED)
 find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
 
 add_subdirectory(src)
 

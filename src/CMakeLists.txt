@@ -18,7 +18,7 @@ add_library(hexref_lib STATIC ${HEXREF_SOURCES})
 target_include_directories(hexref_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GMPXX_INCLUDE_DIR} ${TETGEN_INCLUDE_DIR})
 target_compile_definitions(hexref_lib PUBLIC TETLIBRARY HEXREF_VERSION="${PROJECT_VERSION}")
 target_link_libraries(hexref_lib PUBLIC hexref_cgal ${GMPXX_LIBRARY} ${GMP_LIBRARY} TBB::tbb nlohmann_json::nlohmann_json
-                      PNG::PNG ${TETGEN_LIBRARY})
+                      PNG::PNG ZLIB::ZLIB ${TETGEN_LIBRARY})
 target_compile_options(hexref_lib PRIVATE ${HEXREF_WARNINGS})
 
 file(GLOB HEXREF_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

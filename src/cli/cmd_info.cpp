@@ -4,6 +4,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/levelset_cli.h"
 #include "core/error.h"
 #include "io/surface_readers.h"
 #include "report/json_values.h"
@@ -28,27 +29,49 @@ LoadedInput load_surfaces(const std::vector<std::string>& files, std::vector<std
 
 namespace {
 
-const std::vector<OptionSpec> kInfoOptions = {
+const std::vector<OptionSpec> kInfoOptions = with_level_set_options({
     {"--json", false, "print JSON instead of text"},
     {"--help", false, "this help"},
-};
+});
+
+// Per isovalue: what was extracted and what was kept (spec/levelset.md).
+void print_level_sets(const nlohmann::json& ls) {
+  for (const auto& s : ls["surfaces"]) {
+    const auto& e = s["extracted"];
+    const auto& k = s["kept"];
+    std::printf("iso %.10g: extracted %lld triangles, %lld components, genus %lld (chi %lld); kept %lld triangles, "
+                "%lld components, genus %lld, volume %.6g; %lld ambiguous faces, %lld tunnel cells\n",
+                s["iso"].get<double>(), (long long)e["triangles"].get<int64_t>(), (long long)e["components"].get<int64_t>(),
+                (long long)e["genus"].get<int64_t>(), (long long)e["euler"].get<int64_t>(),
+                (long long)k["triangles"].get<int64_t>(), (long long)k["components"].get<int64_t>(),
+                (long long)k["genus"].get<int64_t>(), k["volume"].get<double>(),
+                (long long)s["contour"]["ambiguous_faces"].get<int64_t>(),
+                (long long)s["contour"]["tunnel_cells"].get<int64_t>());
+  }
+}
 
 }  // namespace
 
 int cmd_info(const std::vector<std::string>& argv) {
   const Args args(argv, kInfoOptions);
   if (args.has("--help")) {
-    std::fputs(help_text("hexref info FILE... [--json]", kInfoOptions).c_str(), stdout);
+    std::fputs(help_text("hexref info FILE... | --volume V --iso X... | --level-set NAME [--json]", kInfoOptions).c_str(), stdout);
     return 0;
   }
   std::vector<std::string> notes;
-  const LoadedInput input = load_surfaces(args.positional(), notes);
-  const nlohmann::json j = objects_json(input, notes);
+  LevelSetLoad level_set;  // spec/levelset.md: --volume / --level-set instead of surface files
+  if (level_set_requested(args)) level_set = load_level_set(args);
+  else level_set.input = load_surfaces(args.positional(), notes);
+  const LoadedInput& input = level_set.input;
+  notes.insert(notes.end(), level_set.notes.begin(), level_set.notes.end());
+  nlohmann::json j = objects_json(input, notes);
+  if (!level_set.report.is_null()) j["level_set"] = level_set.report;
   if (args.has("--json")) {
     std::printf("%s\n", j.dump(2).c_str());
     return 0;
   }
   for (const auto& n : notes) std::printf("read %s\n", n.c_str());
+  if (!level_set.report.is_null()) print_level_sets(level_set.report);
   for (size_t k = 0; k < input.objects.size(); ++k) {
     const auto& t = input.info[k].topology;
     const auto& o = input.info[k].orientation;

@@ -9,6 +9,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/levelset_cli.h"
 #include "core/error.h"
 #include "input/domain.h"
 #include "io/atomic_file.h"
@@ -20,7 +21,7 @@ namespace hexref::cli {
 
 namespace {
 
-const std::vector<OptionSpec> kMeshOptions = {
+const std::vector<OptionSpec> kMeshOptions = with_level_set_options({
     {"-o", true, "output mesh: .vtu .vtk .msh .inp .mesh .hex"},
     {"--report", true, "write the JSON report here"},
     {"--picture", true, "write a PNG cross-section (plane z = domain centre) here"},
@@ -47,7 +48,7 @@ const std::vector<OptionSpec> kMeshOptions = {
     {"--keep-invalid", false, "write the mesh even when an invariant fails (exit code stays 1)"},
     {"--quiet", false, "no progress on the terminal"},
     {"--help", false, "this help"},
-};
+});
 
 // Refuses an output that cannot be written before any work is done: otherwise a failure after meshing
 // would leave the outputs written before it (the report, the mesh) next to an exit code of 2. What this
@@ -129,7 +130,7 @@ MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
 int cmd_mesh(const std::vector<std::string>& argv) {
   const Args args(argv, kMeshOptions);
   if (args.has("--help")) {
-    std::fputs(help_text("hexref mesh FILE... -o OUT [options]", kMeshOptions).c_str(), stdout);
+    std::fputs(help_text("hexref mesh FILE... | --volume V --iso X... | --level-set NAME  -o OUT [options]", kMeshOptions).c_str(), stdout);
     return 0;
   }
   if (!args.has("-o")) throw Error(ErrorKind::BadOption, "hexref mesh needs -o OUT");
@@ -165,7 +166,11 @@ int cmd_mesh(const std::vector<std::string>& argv) {
   }
 
   std::vector<std::string> notes;
-  const LoadedInput input = load_surfaces(args.positional(), notes);
+  LevelSetLoad level_set;  // spec/levelset.md: --volume / --level-set instead of surface files
+  if (level_set_requested(args)) level_set = load_level_set(args);
+  else level_set.input = load_surfaces(args.positional(), notes);
+  const LoadedInput& input = level_set.input;
+  notes.insert(notes.end(), level_set.notes.begin(), level_set.notes.end());
   if (args.has("--domain") && args.has("--margin"))
     throw Error(ErrorKind::BadOption, "give --domain or --margin, not both");
   const PipelineInput pin = make_pipeline_input(
@@ -177,7 +182,8 @@ int cmd_mesh(const std::vector<std::string>& argv) {
   const MeshResult result = run_mesh_pipeline(pin, options, [&](const std::string& stage) {
     if (show) std::fprintf(stderr, "hexref: %s...\n", stage.c_str());
   });
-  const nlohmann::json report = mesh_report_json(input, notes, result, parameters);
+  nlohmann::json report = mesh_report_json(input, notes, result, parameters);
+  if (!level_set.report.is_null()) report["level_set"] = level_set.report;
   if (args.has("--report"))
     write_file_atomically(*args.value("--report"), [&](std::FILE* f) { std::fputs((report.dump(2) + "\n").c_str(), f); });
   const bool ok = result.ok();

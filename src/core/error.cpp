@@ -23,6 +23,7 @@ const char* error_kind_name(ErrorKind kind) {
     case ErrorKind::InvariantViolated: return "invariant-violated";
     case ErrorKind::WriteFailed: return "write-failed";
     case ErrorKind::TetgenFailed: return "tetgen-failed";
+    case ErrorKind::TopologyMismatch: return "topology-mismatch";
   }
   return "unknown";
 }

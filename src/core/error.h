@@ -25,6 +25,8 @@ enum class ErrorKind {
   WriteFailed,
   // The TetGen baseline (S89) failed or died on this input (exit 2)
   TetgenFailed,
+  // A level set's extracted surface has other components or genus than --expect-components / --expect-genus (exit 2)
+  TopologyMismatch,
 };
 
 const char* error_kind_name(ErrorKind kind);  // e.g. "non-manifold-edge"

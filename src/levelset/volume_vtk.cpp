@@ -1,0 +1,393 @@
+// VTK readers: legacy STRUCTURED_POINTS (.vtk, ASCII or BINARY big-endian) and XML ImageData (.vti) with
+// ascii, inline base64 binary and appended (raw or base64) arrays, uncompressed or vtkZLibDataCompressor blocks.
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+#include <map>
+
+#include "core/error.h"
+#include "levelset/volume_reader_detail.h"
+
+namespace hexref {
+
+using namespace volume_detail;
+
+namespace {
+
+SampleType vtk_legacy_type(const std::string& t, const std::string& file) {
+  static const std::map<std::string, SampleType> kTypes = {
+      {"char", SampleType::Int8},    {"unsigned_char", SampleType::UInt8}, {"short", SampleType::Int16},
+      {"unsigned_short", SampleType::UInt16}, {"int", SampleType::Int32}, {"unsigned_int", SampleType::UInt32},
+      {"float", SampleType::Float32}, {"double", SampleType::Float64},  {"vtktypeint8", SampleType::Int8},
+      {"vtktypeuint8", SampleType::UInt8}, {"vtktypeint16", SampleType::Int16}, {"vtktypeuint16", SampleType::UInt16},
+      {"vtktypeint32", SampleType::Int32}, {"vtktypeuint32", SampleType::UInt32}, {"vtktypefloat32", SampleType::Float32},
+      {"vtktypefloat64", SampleType::Float64}};
+  auto it = kTypes.find(lower(t));
+  if (it == kTypes.end()) fail(ErrorKind::UnsupportedFormat, file, "data type '" + t + "' is not read");
+  return it->second;
+}
+
+SampleType vtk_xml_type(const std::string& t, const std::string& file) {
+  static const std::map<std::string, SampleType> kTypes = {
+      {"Int8", SampleType::Int8},     {"UInt8", SampleType::UInt8},     {"Int16", SampleType::Int16},
+      {"UInt16", SampleType::UInt16}, {"Int32", SampleType::Int32},     {"UInt32", SampleType::UInt32},
+      {"Float32", SampleType::Float32}, {"Float64", SampleType::Float64}, {"Char", SampleType::Int8}};
+  auto it = kTypes.find(t);
+  if (it == kTypes.end()) fail(ErrorKind::UnsupportedFormat, file, "DataArray type '" + t + "' is not read");
+  return it->second;
+}
+
+// Reads the next line (without its end of line) from pos.
+bool get_line(const std::string& text, size_t& pos, std::string& line) {
+  if (pos >= text.size()) return false;
+  size_t end = text.find('\n', pos);
+  if (end == std::string::npos) end = text.size();
+  line = text.substr(pos, end - pos);
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  pos = end < text.size() ? end + 1 : end;
+  return true;
+}
+
+}  // namespace
+
+ScalarVolume read_vtk_structured_points(const std::string& path) {
+  const std::string text = read_all(path);
+  size_t pos = 0;
+  std::string line;
+  if (!get_line(text, pos, line) || line.rfind("# vtk DataFile", 0) != 0)
+    fail(ErrorKind::Garbage, path, "does not start with '# vtk DataFile Version'");
+  if (!get_line(text, pos, line)) fail(ErrorKind::Truncated, path, "ends after the first line");  // title
+  if (!get_line(text, pos, line)) fail(ErrorKind::Truncated, path, "ends before ASCII/BINARY");
+  const std::string mode = trim(line);
+  if (mode != "ASCII" && mode != "BINARY") fail(ErrorKind::Garbage, path, "third line must be ASCII or BINARY");
+  ScalarVolume v;
+  bool have_dims = false, have_dataset = false;
+  int64_t point_data = -1;
+  SampleType type = SampleType::Float32;
+  bool have_scalars = false;
+  while (get_line(text, pos, line)) {
+    const std::vector<std::string> w = split_words(line);
+    if (w.empty()) continue;
+    const std::string key = w[0];
+    if (key == "DATASET") {
+      if (w.size() < 2 || w[1] != "STRUCTURED_POINTS")
+        fail(ErrorKind::UnsupportedFormat, path, "only DATASET STRUCTURED_POINTS is read");
+      have_dataset = true;
+    } else if (key == "DIMENSIONS" || key == "SPACING" || key == "ASPECT_RATIO" || key == "ORIGIN") {
+      if (w.size() != 4) fail(ErrorKind::Garbage, path, key + " needs 3 numbers");
+      if (key == "DIMENSIONS") {
+        for (int a = 0; a < 3; ++a) v.dims[a] = parse_count(w[1 + a], path, key);
+        have_dims = true;
+      } else {
+        Vec3 p{parse_double(w[1], path, key), parse_double(w[2], path, key), parse_double(w[3], path, key)};
+        (key == "ORIGIN" ? v.origin : v.spacing) = p;
+      }
+    } else if (key == "POINT_DATA") {
+      if (w.size() != 2) fail(ErrorKind::Garbage, path, "POINT_DATA needs a count");
+      point_data = parse_count(w[1], path, key);
+    } else if (key == "CELL_DATA") {
+      fail(ErrorKind::UnsupportedFormat, path, "CELL_DATA before the point scalars is not read");
+    } else if (key == "SCALARS") {
+      if (w.size() < 3) fail(ErrorKind::Garbage, path, "SCALARS needs a name and a type");
+      type = vtk_legacy_type(w[2], path);
+      if (w.size() >= 4 && parse_count(w[3], path, "SCALARS components") != 1)
+        fail(ErrorKind::UnsupportedFormat, path, "several components per sample are not read");
+      have_scalars = true;
+      // LOOKUP_TABLE is optional in version 5 but always written; the data follow it.
+      size_t save = pos;
+      std::string next;
+      if (get_line(text, pos, next) && split_words(next).size() && split_words(next)[0] == "LOOKUP_TABLE") break;
+      pos = save;
+      break;
+    } else if (key == "FIELD" || key == "VECTORS" || key == "TENSORS" || key == "NORMALS") {
+      fail(ErrorKind::UnsupportedFormat, path, key + " before the point scalars is not read");
+    } else {
+      fail(ErrorKind::Garbage, path, "unexpected keyword '" + key + "'");
+    }
+  }
+  if (!have_dataset) fail(ErrorKind::Garbage, path, "no DATASET line");
+  if (!have_dims) fail(ErrorKind::Garbage, path, "no DIMENSIONS line");
+  if (!have_scalars) fail(ErrorKind::Garbage, path, "no SCALARS section");
+  if (point_data != v.count())
+    fail(ErrorKind::Garbage, path, "POINT_DATA " + std::to_string(point_data) + " does not match DIMENSIONS (" +
+                                       std::to_string(v.count()) + " points)");
+  if (mode == "ASCII") {
+    v.values = parse_ascii_values(text, pos, text.size(), v.count(), path, true);  // later sections may follow
+    v.format = "vtk-ascii";
+  } else {
+    v.values = decode_samples(text, pos, type, true, v.count(), path);
+    v.format = "vtk-binary";
+  }
+  v.source = path;
+  finish_volume(v, path);
+  return v;
+}
+
+namespace {
+
+struct XmlTag {
+  std::string name;
+  std::map<std::string, std::string> attr;
+  size_t end = 0;  // offset after '>'
+  bool self_closing = false;
+};
+
+// The next start tag at or after pos (skipping <?...?>, comments and end tags); false when none.
+bool next_tag(const std::string& text, size_t& pos, XmlTag& tag, const std::string& file) {
+  while (true) {
+    const size_t lt = text.find('<', pos);
+    if (lt == std::string::npos) return false;
+    if (text.compare(lt, 4, "<!--") == 0) {
+      const size_t e = text.find("-->", lt);
+      if (e == std::string::npos) fail(ErrorKind::Truncated, file, "comment not closed");
+      pos = e + 3;
+      continue;
+    }
+    const size_t gt = text.find('>', lt);
+    if (gt == std::string::npos) fail(ErrorKind::Truncated, file, "tag not closed");
+    if (text[lt + 1] == '?' || text[lt + 1] == '/' || text[lt + 1] == '!') {
+      pos = gt + 1;
+      continue;
+    }
+    tag = {};
+    size_t i = lt + 1;
+    while (i < gt && !std::isspace(static_cast<unsigned char>(text[i])) && text[i] != '/') tag.name += text[i++];
+    while (i < gt) {
+      while (i < gt && (std::isspace(static_cast<unsigned char>(text[i])) || text[i] == '/')) ++i;
+      if (i >= gt) break;
+      std::string key;
+      while (i < gt && text[i] != '=' && !std::isspace(static_cast<unsigned char>(text[i]))) key += text[i++];
+      while (i < gt && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+      if (i >= gt || text[i] != '=') fail(ErrorKind::Garbage, file, "attribute '" + key + "' of <" + tag.name + "> has no value");
+      ++i;
+      while (i < gt && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+      if (i >= gt || (text[i] != '"' && text[i] != '\''))
+        fail(ErrorKind::Garbage, file, "attribute '" + key + "' of <" + tag.name + "> is not quoted");
+      const char q = text[i++];
+      const size_t close = text.find(q, i);
+      if (close == std::string::npos || close > gt) fail(ErrorKind::Garbage, file, "attribute '" + key + "' not closed");
+      tag.attr[key] = text.substr(i, close - i);
+      i = close + 1;
+    }
+    tag.self_closing = text[gt - 1] == '/';
+    tag.end = gt + 1;
+    pos = gt + 1;
+    return true;
+  }
+}
+
+std::vector<int64_t> extent6(const std::string& s, const std::string& file, const std::string& field) {
+  const std::vector<std::string> w = split_words(s);
+  if (w.size() != 6) fail(ErrorKind::Garbage, file, field + " needs 6 integers");
+  std::vector<int64_t> e;
+  for (const auto& x : w) {
+    const double d = parse_double(x, file, field);
+    if (d != static_cast<double>(static_cast<int64_t>(d))) fail(ErrorKind::Garbage, file, field + " needs integers");
+    e.push_back(static_cast<int64_t>(d));
+  }
+  for (int a = 0; a < 3; ++a)
+    if (e[2 * a + 1] < e[2 * a]) fail(ErrorKind::Garbage, file, field + " is empty along axis " + std::to_string(a));
+  return e;
+}
+
+struct BinaryLayout {
+  bool big = false;
+  int header_bytes = 4;
+  bool compressed = false;
+};
+
+uint64_t header_int(const std::string& bytes, size_t at, const BinaryLayout& l, const std::string& file) {
+  if (at + l.header_bytes > bytes.size()) fail(ErrorKind::Truncated, file, "binary array header ends early");
+  if (l.header_bytes == 4) return static_cast<uint64_t>(decode_samples(bytes, at, SampleType::UInt32, l.big, 1, file)[0]);
+  uint64_t x;
+  unsigned char b[8];
+  std::memcpy(b, bytes.data() + at, 8);
+  if (l.big) std::reverse(b, b + 8);
+  std::memcpy(&x, b, 8);
+  return x;
+}
+
+// Payload bytes of one binary array (after base64 decoding where it applies), starting at `at`.
+std::string array_payload(const std::string& bytes, size_t at, const BinaryLayout& l, int64_t expected,
+                          const std::string& file) {
+  if (!l.compressed) {
+    const uint64_t n = header_int(bytes, at, l, file);
+    if (n != static_cast<uint64_t>(expected))
+      fail(ErrorKind::Garbage, file, "array holds " + std::to_string(n) + " bytes, the grid needs " + std::to_string(expected));
+    if (at + l.header_bytes + n > bytes.size())
+      fail(ErrorKind::Truncated, file, "array data end early (" + std::to_string(bytes.size() - at - l.header_bytes) +
+                                           " of " + std::to_string(n) + " bytes)");
+    return bytes.substr(at + l.header_bytes, n);
+  }
+  // vtkZLibDataCompressor: [blocks, block size, last block size, compressed sizes...] then the blocks.
+  const uint64_t blocks = header_int(bytes, at, l, file);
+  const uint64_t block = header_int(bytes, at + l.header_bytes, l, file);
+  const uint64_t last = header_int(bytes, at + 2 * l.header_bytes, l, file);
+  if (blocks > bytes.size()) fail(ErrorKind::Garbage, file, "compressed array header is corrupt");
+  std::string out;
+  size_t data_at = at + (3 + blocks) * l.header_bytes;
+  for (uint64_t b = 0; b < blocks; ++b) {
+    const uint64_t csize = header_int(bytes, at + (3 + b) * l.header_bytes, l, file);
+    if (data_at + csize > bytes.size()) fail(ErrorKind::Truncated, file, "compressed block ends early");
+    const int64_t usize = static_cast<int64_t>(b + 1 == blocks && last != 0 ? last : block);
+    out += inflate_bytes(bytes.substr(data_at, csize), usize, file);
+    data_at += csize;
+  }
+  if (static_cast<int64_t>(out.size()) != expected)
+    fail(ErrorKind::Garbage, file, "array holds " + std::to_string(out.size()) + " bytes, the grid needs " + std::to_string(expected));
+  return out;
+}
+
+}  // namespace
+
+ScalarVolume read_vti(const std::string& path) {
+  const std::string text = read_all(path);
+  size_t pos = 0;
+  XmlTag tag;
+  if (!next_tag(text, pos, tag, path) || tag.name != "VTKFile") fail(ErrorKind::Garbage, path, "no <VTKFile> element");
+  if (tag.attr["type"] != "ImageData")
+    fail(ErrorKind::UnsupportedFormat, path, "VTKFile type '" + tag.attr["type"] + "' is not ImageData");
+  BinaryLayout layout;
+  layout.big = tag.attr.count("byte_order") && tag.attr["byte_order"] == "BigEndian";
+  if (tag.attr.count("header_type")) {
+    const std::string h = tag.attr["header_type"];
+    if (h == "UInt64") layout.header_bytes = 8;
+    else if (h != "UInt32") fail(ErrorKind::UnsupportedFormat, path, "header_type '" + h + "' is not read");
+  }
+  if (tag.attr.count("compressor") && !tag.attr["compressor"].empty()) {
+    if (tag.attr["compressor"] != "vtkZLibDataCompressor")
+      fail(ErrorKind::UnsupportedFormat, path, "compressor '" + tag.attr["compressor"] + "' is not read");
+    layout.compressed = true;
+  }
+  ScalarVolume v;
+  std::vector<int64_t> whole;
+  XmlTag array;
+  bool in_point_data = false, have_array = false;
+  std::string scalars_name;
+  size_t array_text_end = 0;
+  while (next_tag(text, pos, tag, path)) {
+    if (tag.name == "ImageData") {
+      whole = extent6(tag.attr["WholeExtent"], path, "WholeExtent");
+      if (tag.attr.count("Origin")) {
+        const auto o = parse_three(tag.attr["Origin"], path, "Origin");
+        v.origin = {o[0], o[1], o[2]};
+      }
+      if (tag.attr.count("Spacing")) {
+        const auto s = parse_three(tag.attr["Spacing"], path, "Spacing");
+        v.spacing = {s[0], s[1], s[2]};
+      }
+      if (tag.attr.count("Direction")) {
+        std::vector<double> m;
+        for (const auto& w : split_words(tag.attr["Direction"])) m.push_back(parse_double(w, path, "Direction"));
+        if (m.size() != 9) fail(ErrorKind::Garbage, path, "Direction needs 9 numbers");
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c)
+            if (m[3 * r + c] != (r == c ? 1 : 0)) fail(ErrorKind::UnsupportedFormat, path, "a rotated or flipped grid (Direction) is not read");
+      }
+    } else if (tag.name == "Piece") {
+      if (whole.empty()) fail(ErrorKind::Garbage, path, "<Piece> before <ImageData>");
+      if (extent6(tag.attr["Extent"], path, "Extent") != whole)
+        fail(ErrorKind::UnsupportedFormat, path, "a piece smaller than WholeExtent (several pieces) is not read");
+    } else if (tag.name == "PointData") {
+      in_point_data = true;
+      scalars_name = tag.attr.count("Scalars") ? tag.attr["Scalars"] : "";
+    } else if (tag.name == "CellData") {
+      in_point_data = false;
+    } else if (tag.name == "DataArray" && in_point_data && !have_array) {
+      if (scalars_name.empty() || tag.attr["Name"] == scalars_name) {
+        array = tag;
+        have_array = true;
+        array_text_end = text.find("</DataArray>", tag.end);
+        if (!tag.self_closing && array_text_end == std::string::npos) fail(ErrorKind::Truncated, path, "<DataArray> not closed");
+      }
+    } else if (tag.name == "AppendedData") {
+      break;  // tag.end is where its text starts
+    }
+  }
+  if (whole.empty()) fail(ErrorKind::Garbage, path, "no <ImageData> element");
+  if (!have_array) fail(ErrorKind::Garbage, path, "no point-data DataArray" + (scalars_name.empty() ? std::string() : " named '" + scalars_name + "'"));
+  for (int a = 0; a < 3; ++a) v.dims[a] = whole[2 * a + 1] - whole[2 * a] + 1;
+  // The extent's first index shifts the origin (a point's position is origin + index * spacing).
+  v.origin = v.origin + Vec3{whole[0] * v.spacing.x, whole[2] * v.spacing.y, whole[4] * v.spacing.z};
+  if (array.attr.count("NumberOfComponents") && parse_count(array.attr["NumberOfComponents"], path, "NumberOfComponents") != 1)
+    fail(ErrorKind::UnsupportedFormat, path, "several components per sample are not read");
+  const SampleType type = vtk_xml_type(array.attr["type"], path);
+  const std::string format = array.attr.count("format") ? array.attr["format"] : "ascii";
+  const int64_t bytes = v.count() * sample_size(type);
+  if (format == "ascii") {
+    v.values = parse_ascii_values(text, array.end, array_text_end, v.count(), path, false);
+    v.format = "vti-ascii";
+  } else if (format == "binary") {
+    const std::string decoded = decode_base64(text.substr(array.end, array_text_end - array.end), path);
+    v.values = decode_samples(array_payload(decoded, 0, layout, bytes, path), 0, type, layout.big, v.count(), path);
+    v.format = layout.compressed ? "vti-binary-zlib" : "vti-binary";
+  } else if (format == "appended") {
+    if (tag.name != "AppendedData") fail(ErrorKind::Garbage, path, "format=\"appended\" but no <AppendedData>");
+    const std::string encoding = tag.attr.count("encoding") ? tag.attr["encoding"] : "raw";
+    const size_t underscore = text.find('_', tag.end);
+    if (underscore == std::string::npos) fail(ErrorKind::Garbage, path, "<AppendedData> has no '_' marker");
+    const std::string off = array.attr["offset"];
+    const int64_t offset = off == "0" ? 0 : parse_count(off, path, "offset");
+    const size_t start = underscore + 1 + static_cast<size_t>(offset);
+    if (start > text.size()) fail(ErrorKind::Truncated, path, "appended data end before the array's offset");
+    if (encoding == "raw") {
+      v.values = decode_samples(array_payload(text, start, layout, bytes, path), 0, type, layout.big, v.count(), path);
+      v.format = layout.compressed ? "vti-appended-raw-zlib" : "vti-appended-raw";
+    } else if (encoding == "base64") {
+      size_t end = text.find('<', start);  // base64 text ends at </AppendedData>
+      if (end == std::string::npos) end = text.size();
+      // Header and data are encoded apart: decode the header first to know where the data end.
+      const size_t header_chars = ((layout.compressed ? 3 : 1) * layout.header_bytes + 2) / 3 * 4;
+      std::string head = decode_base64(text.substr(start, std::min(header_chars, end - start)), path);
+      size_t total_chars = end - start;
+      if (layout.compressed) {
+        const uint64_t blocks = header_int(head, 0, layout, path);
+        const size_t full = ((3 + blocks) * layout.header_bytes + 2) / 3 * 4;
+        if (full > total_chars) fail(ErrorKind::Truncated, path, "appended array header ends early");
+        head = decode_base64(text.substr(start, full), path);
+        uint64_t csum = 0;
+        for (uint64_t b = 0; b < blocks; ++b) csum += header_int(head, (3 + b) * layout.header_bytes, layout, path);
+        const std::string body = decode_base64(text.substr(start + full, std::min<size_t>((csum + 2) / 3 * 4, total_chars - full)), path);
+        v.values = decode_samples(array_payload(head + body, 0, layout, bytes, path), 0, type, layout.big, v.count(), path);
+      } else {
+        const uint64_t n = header_int(head, 0, layout, path);
+        const size_t body_chars = std::min<size_t>((n + 2) / 3 * 4, total_chars - header_chars);
+        const std::string body = decode_base64(text.substr(start + header_chars, body_chars), path);
+        v.values = decode_samples(array_payload(head + body, 0, layout, bytes, path), 0, type, layout.big, v.count(), path);
+      }
+      v.format = "vti-appended-base64";
+    } else {
+      fail(ErrorKind::UnsupportedFormat, path, "AppendedData encoding '" + encoding + "' is not read");
+    }
+  } else {
+    fail(ErrorKind::UnsupportedFormat, path, "DataArray format '" + format + "' is not read");
+  }
+  v.source = path;
+  finish_volume(v, path);
+  return v;
+}
+
+namespace {
+std::string extension(const std::string& path) {
+  const size_t dot = path.find_last_of('.');
+  const size_t slash = path.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  return lower(path.substr(dot));
+}
+}  // namespace
+
+bool is_volume_file(const std::string& path) {
+  const std::string e = extension(path);
+  return e == ".mhd" || e == ".mha" || e == ".nrrd" || e == ".nhdr" || e == ".vtk" || e == ".vti";
+}
+
+ScalarVolume read_volume(const std::string& path) {
+  const std::string e = extension(path);
+  if (e == ".mhd" || e == ".mha") return read_metaimage(path);
+  if (e == ".nrrd" || e == ".nhdr") return read_nrrd(path);
+  if (e == ".vtk") return read_vtk_structured_points(path);
+  if (e == ".vti") return read_vti(path);
+  fail(ErrorKind::UnsupportedFormat, path, "not a volume file (.mhd .mha .nrrd .nhdr .vtk .vti)");
+}
+
+}  // namespace hexref
