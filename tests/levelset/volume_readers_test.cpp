@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 #include "core/error.h"
@@ -265,6 +266,35 @@ TEST(VolumeReaders, SharedHeadsBothHeadersAgree) {
   EXPECT_EQ(ct.spacing, (Vec3{1, 1, 2}));
   // Big-endian read right: a clean CT has no negative values (little-endian gives noise down to -32768).
   EXPECT_GE(*std::min_element(ct.values.begin(), ct.values.end()), 0);
+}
+
+}  // namespace
+}  // namespace hexref::testing
+
+namespace hexref::testing {
+namespace {
+
+// The readers against files that VTK 9 itself writes (XML ImageData in every data mode, with and without zlib,
+// legacy structured points, MetaImage). Skips where VTK's Python bindings are not installed.
+TEST(VolumeReaders, FilesWrittenByVtk) {
+  if (std::system("/usr/bin/python3 -c 'import vtk' >/dev/null 2>&1") != 0) GTEST_SKIP() << "no python3-vtk9";
+  const fs::path dir = scratch_dir("vol-vtk-written");
+  const std::string cmd = "/usr/bin/python3 '" + (source_dir() / "tests/levelset/vtk_write_volumes.py").string() + "' '" +
+                          dir.string() + "'";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  ScalarVolume want;
+  want.dims = {5, 4, 3};
+  want.spacing = {0.5, 1.25, 2};
+  want.origin = {-1, 2.5, 10};
+  for (int i = 0; i < 60; ++i) want.values.push_back((i * 37) % 101 * 300 - 15000);
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (!is_volume_file(entry.path().string())) continue;
+    SCOPED_TRACE(entry.path().filename().string());
+    expect_same(read_volume(entry.path().string()), want);
+    ++files;
+  }
+  EXPECT_EQ(files, 10);
 }
 
 }  // namespace
