@@ -20,6 +20,8 @@ std::vector<OptionSpec> with_level_set_options(std::vector<OptionSpec> specs) {
       {"--iso", true, "isovalue (repeat for nested surfaces); inside is value >= iso (default 0 / the level set's)", true},
       {"--downsample", true, "--volume: average blocks of K (or kx,ky,kz) samples first"},
       {"--pad-value", true, "value of the samples outside the volume (default: the smallest sample); below every iso"},
+      {"--pad-layers", true, "padding ramp from the border samples to the pad value, in samples (default 1)"},
+      {"--contour", true, "mc33 | tetrahedra (default: mc33 for one isovalue, tetrahedra for several: they cannot cross)"},
       {"--keep-largest", false, "per isovalue, keep only the component with the most triangles"},
       {"--min-component-triangles", true, "drop components with fewer triangles"},
       {"--min-component-volume", true, "drop components enclosing less volume (model units^3)"},
@@ -96,6 +98,13 @@ LevelSetLoad load_level_set(const Args& args) {
     if (args.has("--downsample")) volume = downsample(volume, downsample_factors(*args.value("--downsample")));
   }
   if (args.has("--pad-value")) options.pad_value = parse_number(*args.value("--pad-value"), "--pad-value");
+  options.pad_layers = args.integer("--pad-layers", 1);
+  if (args.has("--contour")) {
+    const std::string m = *args.value("--contour");
+    if (m == "mc33") options.method = ContourMethod::Mc33;
+    else if (m == "tetrahedra") options.method = ContourMethod::Tetrahedra;
+    else throw Error(ErrorKind::BadOption, "--contour must be mc33 or tetrahedra, not '" + m + "'");
+  }
   options.keep_largest = args.has("--keep-largest");
   if (args.has("--min-component-triangles")) options.min_component_triangles = integers(args, "--min-component-triangles").back();
   if (args.has("--min-component-volume")) {

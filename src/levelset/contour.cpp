@@ -25,41 +25,97 @@ bool may_have_tunnel(int base) { return base == 4 || base == 6 || base == 7 || b
 
 class Contourer {
  public:
-  Contourer(const ScalarVolume& v, double iso, double pad, ContourStats* stats)
-      : v_(v), iso_(iso), pad_(pad), stats_(stats) {
-    for (int a = 0; a < 3; ++a) padded_[a] = v.dims[a] + 2;
+  Contourer(const ScalarVolume& v, double iso, const ContourOptions& o, ContourStats* stats)
+      : v_(v), iso_(iso), pad_(o.pad), layers_(o.pad_layers), method_(o.method), stats_(stats) {
+    for (int a = 0; a < 3; ++a) padded_[a] = v.dims[a] + 2 * layers_;
   }
 
   SurfaceMesh run() {
-    for (int64_t k = -1; k < v_.dims[2]; ++k)
-      for (int64_t j = -1; j < v_.dims[1]; ++j)
-        for (int64_t i = -1; i < v_.dims[0]; ++i) cell(i, j, k);
+    for (int64_t k = -layers_; k < v_.dims[2] + layers_ - 1; ++k)
+      for (int64_t j = -layers_; j < v_.dims[1] + layers_ - 1; ++j)
+        for (int64_t i = -layers_; i < v_.dims[0] + layers_ - 1; ++i) {
+          if (method_ == ContourMethod::Mc33) cell(i, j, k);
+          else tetra_cell(i, j, k);
+        }
     return std::move(out_);
   }
 
  private:
+  // Outside the grid: the nearest border sample ramped linearly to pad over `layers_` (Chebyshev distance).
   double sample(int64_t i, int64_t j, int64_t k) const {
-    if (i < 0 || j < 0 || k < 0 || i >= v_.dims[0] || j >= v_.dims[1] || k >= v_.dims[2]) return pad_;
-    return v_.at(i, j, k);
+    const int64_t ci = std::clamp<int64_t>(i, 0, v_.dims[0] - 1), cj = std::clamp<int64_t>(j, 0, v_.dims[1] - 1),
+                  ck = std::clamp<int64_t>(k, 0, v_.dims[2] - 1);
+    const int64_t d = std::max({std::abs(i - ci), std::abs(j - cj), std::abs(k - ck)});
+    if (d == 0) return v_.at(i, j, k);
+    if (d >= layers_) return pad_;
+    const double border = v_.at(ci, cj, ck);  // the same ramp for every isovalue: nested surfaces stay nested
+    return border + (pad_ - border) * static_cast<double>(d) / static_cast<double>(layers_);
   }
   int64_t padded_index(int64_t i, int64_t j, int64_t k) const {
-    return (i + 1) + padded_[0] * ((j + 1) + padded_[1] * (k + 1));
+    return (i + layers_) + padded_[0] * ((j + layers_) + padded_[1] * (k + layers_));
   }
 
-  uint32_t cut_vertex(const int64_t g0[3], int axis) {
-    const int64_t key = padded_index(g0[0], g0[1], g0[2]) * 3 + axis;
+  // A cut point on the grid segment from g0 to g0 + step (step: 0/1 per axis, direction id dir of 7).
+  uint32_t cut_point(const int64_t g0[3], const int step[3], int dir) {
+    const int64_t key = padded_index(g0[0], g0[1], g0[2]) * 7 + dir;
     auto [it, fresh] = edge_vertex_.try_emplace(key, 0);
     if (!fresh) return it->second;
-    int64_t g1[3] = {g0[0], g0[1], g0[2]};
-    ++g1[axis];
-    const double v0 = sample(g0[0], g0[1], g0[2]), v1 = sample(g1[0], g1[1], g1[2]);
-    const double t = (iso_ - v0) / (v1 - v0);  // in [0, 1]: exactly one end is >= iso
+    const double v0 = sample(g0[0], g0[1], g0[2]), v1 = sample(g0[0] + step[0], g0[1] + step[1], g0[2] + step[2]);
+    const double t = (iso_ - v0) / (v1 - v0);
     const double s = kCutMargin + (1 - 2 * kCutMargin) * std::clamp(t, 0.0, 1.0);
     Vec3 p = v_.point(g0[0], g0[1], g0[2]);
-    p[axis] += s * v_.spacing[axis];
+    for (int a = 0; a < 3; ++a) p[a] += s * step[a] * v_.spacing[a];
     it->second = static_cast<uint32_t>(out_.vertices.size());
     out_.vertices.push_back(p);
     return it->second;
+  }
+
+  // Freudenthal: 6 tetrahedra 0-a-b-6 along the monotone paths from corner 0 to corner 6.
+  void tetra_cell(int64_t i, int64_t j, int64_t k) {
+    static constexpr int kTets[6][4] = {{0, 1, 2, 6}, {0, 1, 5, 6}, {0, 3, 2, 6}, {0, 3, 7, 6}, {0, 4, 5, 6}, {0, 4, 7, 6}};
+    std::array<double, 8> s;
+    int mask = 0;
+    for (int c = 0; c < 8; ++c) {
+      s[c] = sample(i + kCorner[c][0], j + kCorner[c][1], k + kCorner[c][2]);
+      mask |= s[c] >= iso_ ? 1 << c : 0;
+    }
+    if (mask == 0 || mask == 255) return;
+    if (stats_) ++stats_->cells_cut;
+    const int64_t base[3] = {i, j, k};
+    for (const auto& tet : kTets) {
+      int in[4], out[4], n_in = 0, n_out = 0;
+      for (int q = 0; q < 4; ++q) (s[tet[q]] >= iso_ ? in[n_in++] : out[n_out++]) = tet[q];
+      if (n_in == 0 || n_out == 0) continue;
+      auto cut = [&](int a, int b) {
+        if (kCorner[a][0] + kCorner[a][1] + kCorner[a][2] > kCorner[b][0] + kCorner[b][1] + kCorner[b][2]) std::swap(a, b);
+        const int step[3] = {kCorner[b][0] - kCorner[a][0], kCorner[b][1] - kCorner[a][1], kCorner[b][2] - kCorner[a][2]};
+        const int64_t g0[3] = {base[0] + kCorner[a][0], base[1] + kCorner[a][1], base[2] + kCorner[a][2]};
+        return cut_point(g0, step, step[0] + 2 * step[1] + 4 * step[2] - 1);
+      };
+      // The polygon separates the inside corners from the outside ones; its normal must point outward.
+      Vec3 in_c{0, 0, 0}, out_c{0, 0, 0};
+      for (int q = 0; q < n_in; ++q) in_c += corner_point(base, in[q]);
+      for (int q = 0; q < n_out; ++q) out_c += corner_point(base, out[q]);
+      const Vec3 outward = (1.0 / n_out) * out_c - (1.0 / n_in) * in_c;
+      std::vector<uint32_t> poly;
+      if (n_in == 1) poly = {cut(in[0], out[0]), cut(in[0], out[1]), cut(in[0], out[2])};
+      else if (n_out == 1) poly = {cut(in[0], out[0]), cut(in[1], out[0]), cut(in[2], out[0])};
+      else poly = {cut(in[0], out[0]), cut(in[0], out[1]), cut(in[1], out[1]), cut(in[1], out[0])};
+      const Vec3 p0 = out_.vertices[poly[0]];
+      const Vec3 normal = cross(out_.vertices[poly[1]] - p0, out_.vertices[poly[2]] - p0);
+      if (dot(normal, outward) < 0) std::reverse(poly.begin(), poly.end());
+      out_.triangles.push_back({poly[0], poly[1], poly[2]});
+      if (poly.size() == 4) out_.triangles.push_back({poly[0], poly[2], poly[3]});
+    }
+  }
+  Vec3 corner_point(const int64_t base[3], int c) const {
+    return v_.point(base[0] + kCorner[c][0], base[1] + kCorner[c][1], base[2] + kCorner[c][2]);
+  }
+
+  uint32_t cut_vertex(const int64_t g0[3], int axis) {
+    int step[3] = {0, 0, 0};
+    step[axis] = 1;
+    return cut_point(g0, step, step[0] + 2 * step[1] + 4 * step[2] - 1);
   }
 
   const CellShape& shape(const std::array<bool, 8>& inside, const std::array<int8_t, 6>& decided, int mask) {
@@ -140,6 +196,8 @@ class Contourer {
 
   const ScalarVolume& v_;
   double iso_, pad_;
+  int64_t layers_;
+  ContourMethod method_;
   ContourStats* stats_;
   int64_t padded_[3];
   SurfaceMesh out_;
@@ -156,11 +214,11 @@ double default_pad_value(const ScalarVolume& v, double lowest_iso) {
   return lowest_iso - std::max(1.0, std::fabs(lowest_iso));
 }
 
-SurfaceMesh contour_volume(const ScalarVolume& v, double iso, double pad, ContourStats* stats) {
+SurfaceMesh contour_volume(const ScalarVolume& v, double iso, const ContourOptions& options, ContourStats* stats) {
   if (stats) {
     for (double s : v.values) stats->samples_at_iso += s == iso ? 1 : 0;
   }
-  return Contourer(v, iso, pad, stats).run();
+  return Contourer(v, iso, options, stats).run();
 }
 
 }  // namespace hexref

@@ -4,8 +4,9 @@
 // Decisions (spec/levelset.md):
 // - Inside is value >= iso (symbolic rule: a sample equal to the isovalue is inside), so every cube edge is
 //   cut at most once and no cut point needs the exact value at a sample.
-// - Samples outside the volume count as outside: the grid is padded with one layer of `pad` (< iso), so the
-//   surface closes against the volume's box (a volume cut at its border gets a cap in the padding layer).
+// - Samples outside the volume count as outside: the grid is padded with layers ramping from the border sample
+//   to `pad` (< iso) at the last layer, so the surface closes against the volume's box (a volume cut at its border
+//   gets a cap in the padding; more layers spread the caps of several isovalues apart).
 // - Face ambiguities: the asymptotic decider (exact) of subdivide/boundary_cell.h, the same on both cells of a
 //   face, so the surface is closed and manifold. Interior ambiguities (MC33 tunnel cases, as classified by
 //   subdivide/mc33_cases.h) are counted; a tunnel is rendered as two separate caps (see the spec).
@@ -42,6 +43,23 @@ constexpr double kCutMargin = 0x1p-12;
 // the isovalue minus 1 (minus |iso| when that is larger, so the pad stays below the isovalue in doubles).
 double default_pad_value(const ScalarVolume& v, double lowest_iso);
 
-SurfaceMesh contour_volume(const ScalarVolume& v, double iso, double pad, ContourStats* stats = nullptr);
+// How cells are contoured.
+// Mc33: the cube cases above (face decisions of the trilinear interpolant).
+// Tetrahedra: each cube split into the 6 tetrahedra around its main diagonal (Freudenthal; the face diagonals
+// match between neighbours) and each tetrahedron contoured with the linear interpolant. Within a tetrahedron the
+// level sets of two isovalues are parallel planes, so surfaces of different isovalues never cross: the default
+// for several isovalues (spec/levelset.md).
+enum class ContourMethod { Mc33, Tetrahedra };
+
+struct ContourOptions {
+  double pad = 0;       // value outside the volume (< iso)
+  int pad_layers = 1;   // the samples ramp linearly from the border sample to `pad` over this many layers
+  ContourMethod method = ContourMethod::Mc33;
+};
+
+SurfaceMesh contour_volume(const ScalarVolume& v, double iso, const ContourOptions& options, ContourStats* stats = nullptr);
+inline SurfaceMesh contour_volume(const ScalarVolume& v, double iso, double pad, ContourStats* stats = nullptr) {
+  return contour_volume(v, iso, ContourOptions{pad, 1, ContourMethod::Mc33}, stats);
+}
 
 }  // namespace hexref

@@ -52,6 +52,11 @@ std::vector<int64_t> expectation(const std::vector<int64_t>& given, size_t count
 
 }  // namespace
 
+ContourMethod contour_method(const LevelSetOptions& o) {
+  if (o.method) return *o.method;
+  return o.isos.size() > 1 ? ContourMethod::Tetrahedra : ContourMethod::Mc33;
+}
+
 SurfaceSummary summarize_surface(const std::string& label, const SurfaceMesh& mesh) {
   SurfaceSummary s;
   if (mesh.triangles.empty()) return s;
@@ -80,6 +85,7 @@ std::vector<IsoSurface> extract_level_sets(const ScalarVolume& volume, const Lev
   const double pad = options.pad_value ? *options.pad_value : default_pad_value(volume, sorted.front());
   if (!(pad < sorted.front()))
     throw Error(ErrorKind::BadOption, "--pad-value " + number(pad) + " must be below every isovalue (the padding is outside)");
+  if (options.pad_layers < 1 || options.pad_layers > 64) throw Error(ErrorKind::BadOption, "--pad-layers must be in [1, 64]");
   if (options.min_component_triangles < 0 || !(options.min_component_volume >= 0))
     throw Error(ErrorKind::BadOption, "--min-component-triangles and --min-component-volume must not be negative");
   std::vector<IsoSurface> out;
@@ -87,7 +93,7 @@ std::vector<IsoSurface> extract_level_sets(const ScalarVolume& volume, const Lev
     IsoSurface s;
     s.iso = iso;
     s.label = volume.source + "@iso=" + number(iso);
-    SurfaceMesh all = contour_volume(volume, iso, pad, &s.contour);
+    SurfaceMesh all = contour_volume(volume, iso, {pad, options.pad_layers, contour_method(options)}, &s.contour);
     if (all.triangles.empty())
       throw Error(ErrorKind::EmptyInput, s.label + ": the level set is empty (no sample on one side of the isovalue)", volume.source);
     std::vector<SurfaceObject> parts = split_components(s.label, all);
@@ -155,6 +161,8 @@ nlohmann::json level_set_json(const ScalarVolume& volume, const LevelSetOptions&
   j["spacing"] = {volume.spacing.x, volume.spacing.y, volume.spacing.z};
   j["origin"] = {volume.origin.x, volume.origin.y, volume.origin.z};
   j["pad_value"] = pad;
+  j["pad_layers"] = options.pad_layers;
+  j["contour"] = contour_method(options) == ContourMethod::Mc33 ? "mc33" : "tetrahedra";
   j["inside"] = "value >= iso";
   j["cut_margin"] = kCutMargin;
   j["keep_largest"] = options.keep_largest;

@@ -21,6 +21,9 @@ namespace hexref {
 struct LevelSetOptions {
   std::vector<double> isos;
   std::optional<double> pad_value;      // default: default_pad_value()
+  int pad_layers = 1;                   // padding ramp width in samples (contour.h)
+  // Default: MC33 for one isovalue, tetrahedra for several (their surfaces cannot cross; spec/levelset.md).
+  std::optional<ContourMethod> method;
   bool keep_largest = false;            // per isovalue: only the component with the most triangles
   int64_t min_component_triangles = 0;  // drop components with fewer triangles
   double min_component_volume = 0;      // drop components enclosing less volume (model units^3)
@@ -46,6 +49,7 @@ struct IsoSurface {
 };
 
 SurfaceSummary summarize_surface(const std::string& label, const SurfaceMesh& mesh);
+ContourMethod contour_method(const LevelSetOptions& options);
 
 // Contours every isovalue (distinct, finite; BadOption otherwise) and applies the component options.
 // Throws EmptyInput when an isovalue gives no surface (or none is kept).
