@@ -116,6 +116,38 @@ TEST(LevelSetContour, RandomFieldsGiveValidSurfacesForEveryCase) {
   EXPECT_GT(tunnels, 0);
 }
 
+TEST(LevelSetContour, RandomFieldsWithSeveralIsovaluesGiveDisjointSurfaces) {
+  // Tetrahedra (the default for several isovalues): within a tetrahedron the isovalues' surfaces are parallel
+  // planes, so even noise gives disjoint surfaces that pass every check, objects-intersect included.
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 40; ++trial) {
+    std::uniform_real_distribution<double> u(0, 10);
+    const bool integers = trial % 2 == 0;
+    const ScalarVolume v = grid({6, 5, 5}, 1, [&](const Vec3&) { return integers ? std::floor(u(rng)) : u(rng); });
+    LevelSetOptions o;
+    o.isos = {3, 5, 7};
+    o.pad_layers = 1 + trial % 3;
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    EXPECT_EQ(contour_method(o), ContourMethod::Tetrahedra);
+    ASSERT_NO_THROW(load(v, o));
+  }
+}
+
+TEST(LevelSetContour, TetrahedraGiveTheKnownTopologyToo) {
+  for (const char* spec : {"sphere", "torus", "two-blobs", "ellipsoids"}) {
+    const AnalyticLevelSet ls = make_level_set(spec);
+    for (int res : {13, 24}) {
+      LevelSetOptions o;
+      o.isos = {ls.iso};
+      o.method = ContourMethod::Tetrahedra;
+      o.expect_components = {ls.components};
+      o.expect_genus = {ls.genus};
+      SCOPED_TRACE(std::string(spec) + " at " + std::to_string(res));
+      ASSERT_NO_THROW(load(sample_level_set(ls, res), o));
+    }
+  }
+}
+
 TEST(LevelSetContour, SeveralIsovaluesGiveNestedObjects) {
   const ScalarVolume v = sample_level_set(make_level_set("sphere"), 24);
   LevelSetOptions o;
@@ -145,6 +177,21 @@ TEST(LevelSetContour, VolumeCutAtItsBorderIsClosedByThePadding) {
   half.values.resize(static_cast<size_t>(half.count()));
   o.expect_genus = {1};
   load(half, o);
+  // Nested isovalues cut by the border close in the padding ramp, further apart with more layers.
+  o.expect_genus = {};
+  o.expect_components = {};
+  o.isos = {0, 0.2};
+  double gap[2];
+  for (int layers : {1, 4}) {
+    o.pad_layers = layers;
+    std::vector<IsoSurface> s2;
+    load(half, o, &s2);
+    double top[2] = {-INFINITY, -INFINITY};
+    for (int q = 0; q < 2; ++q)
+      for (const Vec3& p : s2[q].mesh.vertices) top[q] = std::max(top[q], p.z);
+    gap[layers == 1 ? 0 : 1] = top[0] - top[1];
+  }
+  EXPECT_GT(gap[1], gap[0]);
 }
 
 TEST(LevelSetContour, ComponentOptionsKeepTheLargestAndDropSmallOnes) {
