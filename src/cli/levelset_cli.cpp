@@ -19,6 +19,7 @@ std::vector<OptionSpec> with_level_set_options(std::vector<OptionSpec> specs) {
       {"--resolution", true, "--level-set: samples along the longest side (default 48)"},
       {"--iso", true, "isovalue (repeat for nested surfaces); inside is value >= iso (default 0 / the level set's)", true},
       {"--downsample", true, "--volume: average blocks of K (or kx,ky,kz) samples first"},
+      {"--smooth-volume", true, "--volume: N passes of the binomial filter [1 2 1]/4 per axis before contouring (default 0)"},
       {"--pad-value", true, "value of the samples outside the volume (default: the smallest sample); below every iso"},
       {"--pad-layers", true, "padding ramp from the border samples to the pad value, in samples (default 1)"},
       {"--contour", true, "mc33 | tetrahedra (default: mc33 for one isovalue, tetrahedra for several: they cannot cross)"},
@@ -84,7 +85,8 @@ LevelSetLoad load_level_set(const Args& args) {
   ScalarVolume volume;
   LevelSetLoad out;
   if (args.has("--level-set")) {
-    if (args.has("--downsample")) throw Error(ErrorKind::BadOption, "--downsample is for --volume");
+    if (args.has("--downsample") || args.has("--smooth-volume"))
+      throw Error(ErrorKind::BadOption, "--downsample and --smooth-volume are for --volume");
     const AnalyticLevelSet ls = make_level_set(*args.value("--level-set"));
     volume = sample_level_set(ls, args.integer("--resolution", 48));
     if (options.isos.empty()) options.isos.push_back(ls.iso);
@@ -96,6 +98,7 @@ LevelSetLoad load_level_set(const Args& args) {
     out.notes.push_back(volume.source + ": " + volume.format + ", " + std::to_string(volume.dims[0]) + "x" +
                         std::to_string(volume.dims[1]) + "x" + std::to_string(volume.dims[2]) + " samples");
     if (args.has("--downsample")) volume = downsample(volume, downsample_factors(*args.value("--downsample")));
+    if (args.has("--smooth-volume")) volume = binomial_smooth(volume, args.integer("--smooth-volume", 0));
   }
   if (args.has("--pad-value")) options.pad_value = parse_number(*args.value("--pad-value"), "--pad-value");
   options.pad_layers = args.integer("--pad-layers", 1);

@@ -30,5 +30,9 @@ struct ScalarVolume {
 // Block averaging by integer factors per axis (a factor of 1 keeps the axis); the last partial block averages
 // what it has. The averaged sample sits at the centre of its block (origin moved accordingly).
 ScalarVolume downsample(const ScalarVolume& v, const std::array<int, 3>& factor);
+// `passes` passes of the separable binomial filter [1 2 1] / 4 along each axis (border samples repeated): about a
+// Gaussian of sigma^2 = passes / 2 samples. Real scans need it where two isovalues' surfaces come closer than the
+// mesher's finest cells (spec/levelset.md).
+ScalarVolume binomial_smooth(const ScalarVolume& v, int passes);
 
 }  // namespace hexref
