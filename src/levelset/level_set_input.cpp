@@ -95,7 +95,7 @@ std::vector<IsoSurface> extract_level_sets(const ScalarVolume& volume, const Lev
     s.label = volume.source + "@iso=" + number(iso);
     SurfaceMesh all = contour_volume(volume, iso, {pad, options.pad_layers, contour_method(options)}, &s.contour);
     if (all.triangles.empty())
-      throw Error(ErrorKind::EmptyInput, s.label + ": the level set is empty (no sample on one side of the isovalue)", volume.source);
+      throw Error(ErrorKind::EmptyInput, s.label + ": the level set is empty (no sample >= the isovalue)", volume.source);
     std::vector<SurfaceObject> parts = split_components(s.label, all);
     SurfaceSummary extracted;
     std::vector<Component> measured;
