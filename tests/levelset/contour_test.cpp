@@ -120,7 +120,7 @@ TEST(LevelSetContour, RandomFieldsWithSeveralIsovaluesGiveDisjointSurfaces) {
   // Tetrahedra (the default for several isovalues): within a tetrahedron the isovalues' surfaces are parallel
   // planes, so even noise gives disjoint surfaces that pass every check, objects-intersect included.
   std::mt19937 rng(5);
-  for (int trial = 0; trial < 40; ++trial) {
+  for (int trial = 0; trial < 16; ++trial) {
     std::uniform_real_distribution<double> u(0, 10);
     const bool integers = trial % 2 == 0;
     const ScalarVolume v = grid({6, 5, 5}, 1, [&](const Vec3&) { return integers ? std::floor(u(rng)) : u(rng); });

@@ -119,13 +119,14 @@ TEST(LevelSetMesh, TopologyMismatchAndUsageErrorsWriteNothing) {
 TEST(LevelSetMesh, SharedHeadsqExtractsNestedValidSurfaces) {
   const fs::path vols = source_dir().parent_path() / "shared" / "data" / "volumes";
   if (!fs::is_directory(vols / "headsq")) GTEST_SKIP() << "no shared volumes";
+  // The largest components (the README's figures are for the largest regions), marching cubes for speed.
   const CommandResult r = run_hexref({"info", "--volume", (vols / "headsq/headsq.mhd").string(), "--iso", "499.5",
-                                      "--iso", "1149.5", "--json"});
+                                      "--iso", "1149.5", "--keep-largest", "--contour", "mc33", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json j = nlohmann::json::parse(r.output);
   const auto& skin = j["level_set"]["surfaces"][0]["kept"];
   const auto& bone = j["level_set"]["surfaces"][1]["kept"];
-  // README of the data: skin encloses about 2.25 L, bone 0.57 L (mm^3); real CT is not genus 0.
+  // README of the data (VTK marching cubes, largest region): skin 2.25 L, bone 0.57 L (mm^3); real CT is not genus 0.
   EXPECT_NEAR(skin["volume"].get<double>(), 2.25e6, 0.05e6);
   EXPECT_NEAR(bone["volume"].get<double>(), 0.57e6, 0.03e6);
   EXPECT_GT(bone["genus"].get<int>(), 0);
