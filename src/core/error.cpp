@@ -24,6 +24,7 @@ const char* error_kind_name(ErrorKind kind) {
     case ErrorKind::WriteFailed: return "write-failed";
     case ErrorKind::TetgenFailed: return "tetgen-failed";
     case ErrorKind::ScaffoldFailed: return "scaffold-failed";
+    case ErrorKind::TopologyMismatch: return "topology-mismatch";
   }
   return "unknown";
 }

@@ -27,6 +27,8 @@ enum class ErrorKind {
   TetgenFailed,
   // The Voronoi scaffold (S10-S21) could not reach its acceptance test within its bounds on this input (exit 2)
   ScaffoldFailed,
+  // A level set's extracted surface has other components or genus than --expect-components / --expect-genus (exit 2)
+  TopologyMismatch,
 };
 
 const char* error_kind_name(ErrorKind kind);  // e.g. "non-manifold-edge"
