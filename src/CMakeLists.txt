@@ -7,7 +7,7 @@ list(FILTER HEXREF_CGAL_SOURCES INCLUDE REGEX "_cgal\\.cpp$")
 set(HEXREF_SOURCES ${HEXREF_ALL_SOURCES})
 list(FILTER HEXREF_SOURCES EXCLUDE REGEX "_cgal\\.cpp$")
 
-set(HEXREF_WARNINGS -Wall -Wextra -Wno-maybe-uninitialized)
+set(HEXREF_WARNINGS -Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 
 add_library(hexref_cgal STATIC ${HEXREF_CGAL_SOURCES})
 target_include_directories(hexref_cgal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

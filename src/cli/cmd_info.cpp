@@ -11,6 +11,11 @@
 namespace hexref::cli {
 
 LoadedInput load_surfaces(const std::vector<std::string>& files, std::vector<std::string>& read_notes) {
+  return prepare_objects(read_surfaces(files, read_notes));
+}
+
+std::vector<std::pair<std::string, SurfaceMesh>> read_surfaces(const std::vector<std::string>& files,
+                                                               std::vector<std::string>& read_notes) {
   if (files.empty()) throw Error(ErrorKind::BadOption, "no input surface given");
   std::vector<std::pair<std::string, SurfaceMesh>> read;
   for (const std::string& f : files) {
@@ -23,7 +28,7 @@ LoadedInput load_surfaces(const std::vector<std::string>& files, std::vector<std
     read_notes.push_back(note);
     read.emplace_back(f, std::move(mesh));
   }
-  return prepare_objects(std::move(read));
+  return read;
 }
 
 namespace {

@@ -11,9 +11,11 @@
 #include "cli/commands.h"
 #include "core/error.h"
 #include "input/domain.h"
+#include "core/cancel.h"
 #include "io/atomic_file.h"
 #include "io/hex_mesh_io.h"
 #include "report/cross_section.h"
+#include "pipeline/resource_estimate.h"
 #include "report/json_values.h"
 
 namespace hexref::cli {
@@ -39,6 +41,8 @@ const std::vector<OptionSpec> kMeshOptions = {
     {"--merge-angle", true, "boundary cell merging (S58-S60; not built, refused)"},
     {"--check", true, "cheap (default) | full: which invariants run after meshing"},
     {"--threads", true, "worker threads (default: all cores); output is identical for every count"},
+    {"--max-memory", true, "refuse (exit 3) when the estimated peak memory exceeds this, e.g. 4G (default: half the physical memory)"},
+    {"--time-limit", true, "stop with error time-limit (exit 3), nothing written, after this many seconds"},
     {"--msh-version", true, "4.1 (default) | 2.2 for .msh output"},
     {"--cut-clamp", true, "cut points stay in [c, 1-c] of their cell edge (default 0.25)"},
     {"--extra-levels", true, "levels a run may add when two surfaces share a cell (default 2)"},
@@ -70,6 +74,39 @@ bool ends_with_png(const std::string& path) {
   std::string ext = path.substr(path.size() - 4);
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return ext == ".png";
+}
+
+// The domain the run will use, from the surfaces as read (before validation, which can take long on a big
+// input): the resource guard answers within a second. Same rule as below (margin, cube), on all vertices.
+Box3 estimated_domain(const Args& args, const std::vector<std::pair<std::string, SurfaceMesh>>& read) {
+  if (args.has("--domain")) return parse_domain(*args.value("--domain"));
+  Box3 b{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}};
+  for (const auto& [file, s] : read)
+    for (const Vec3& v : s.vertices)
+      for (int a = 0; a < 3; ++a) {
+        b.lo[a] = std::fmin(b.lo[a], v[a]);
+        b.hi[a] = std::fmax(b.hi[a], v[a]);
+      }
+  if (!(b.lo.x <= b.hi.x)) return {{0, 0, 0}, {1, 1, 1}};
+  const double grow = args.number("--margin", 0.1) * b.longest_side();
+  for (int a = 0; a < 3; ++a) {
+    b.lo[a] -= grow;
+    b.hi[a] += grow;
+  }
+  return cube_around(b);
+}
+
+// The resource guard (pipeline/resource_estimate.h), before validation and before any level-dependent allocation.
+ResourceEstimate guard_resources(const Args& args, const MeshOptions& o,
+                                 const std::vector<std::pair<std::string, SurfaceMesh>>& read, uint64_t limit) {
+  const Box3 domain = estimated_domain(args, read);
+  const int levels = o.tolerance > 0 ? round_tolerance(o.tolerance, domain.longest_side(), o.rounding, Lattice::kMaxLevels).levels
+                                     : o.levels;
+  std::vector<const SurfaceMesh*> surfaces;
+  for (const auto& r : read) surfaces.push_back(&r.second);
+  const ResourceEstimate e = estimate_resources(surfaces, domain, levels, o.split);
+  check_memory_estimate(e, limit);
+  return e;
 }
 
 MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
@@ -155,7 +192,18 @@ int cmd_mesh(const std::vector<std::string>& argv) {
     outputs.push_back(p);
   }
   nlohmann::json parameters;
-  const MeshOptions options = mesh_options(args, parameters);
+  MeshOptions options = mesh_options(args, parameters);
+  const uint64_t max_memory =
+      args.has("--max-memory") ? parse_bytes(*args.value("--max-memory"), "--max-memory") : default_memory_limit();
+  options.max_memory = max_memory;
+  parameters["max_memory"] = max_memory;
+  if (args.has("--time-limit")) {
+    const double seconds = args.number("--time-limit", 0);
+    if (!(seconds > 0 && seconds <= 1e7)) throw Error(ErrorKind::BadOption, "--time-limit must be in (0, 1e7] seconds");
+    parameters["time_limit"] = seconds;
+    arm_time_limit(seconds);
+  }
+  install_stop_signal_handlers();  // from here on SIGINT/SIGTERM stop the run cleanly (core/cancel.h)
   std::unique_ptr<tbb::global_control> threads;
   if (args.has("--threads")) {
     const int n = args.integer("--threads", 1);
@@ -165,9 +213,11 @@ int cmd_mesh(const std::vector<std::string>& argv) {
   }
 
   std::vector<std::string> notes;
-  const LoadedInput input = load_surfaces(args.positional(), notes);
   if (args.has("--domain") && args.has("--margin"))
     throw Error(ErrorKind::BadOption, "give --domain or --margin, not both");
+  auto read = read_surfaces(args.positional(), notes);
+  const ResourceEstimate estimate = guard_resources(args, options, read, max_memory);
+  const LoadedInput input = prepare_objects(std::move(read));
   const PipelineInput pin = make_pipeline_input(
       input, args.has("--domain") ? parse_domain(*args.value("--domain"))
                                   : cube_around(domain_from_margin(input.objects, args.number("--margin", 0.1))));
@@ -177,7 +227,11 @@ int cmd_mesh(const std::vector<std::string>& argv) {
   const MeshResult result = run_mesh_pipeline(pin, options, [&](const std::string& stage) {
     if (show) std::fprintf(stderr, "hexref: %s...\n", stage.c_str());
   });
-  const nlohmann::json report = mesh_report_json(input, notes, result, parameters);
+  nlohmann::json report = mesh_report_json(input, notes, result, parameters);
+  report["resources"] = {{"estimated_boundary_leaves", estimate.boundary_leaves}, {"estimated_leaves", estimate.leaves}, {"estimated_hexes", estimate.hexes},
+                         {"estimated_bytes", estimate.bytes}, {"estimated_levels", estimate.levels},
+                         {"max_memory", max_memory}};
+  CommitGroup outputs_together;  // every output appears at the end, or none (io/atomic_file.h)
   if (args.has("--report"))
     write_file_atomically(*args.value("--report"), [&](std::FILE* f) { std::fputs((report.dump(2) + "\n").c_str(), f); });
   const bool ok = result.ok();
@@ -188,6 +242,7 @@ int cmd_mesh(const std::vector<std::string>& argv) {
       write_cross_section_png(*args.value("--picture"), result.mesh, pin.domain, z, 900);
     }
   }
+  outputs_together.commit();
   if (result.levels_raised)
     std::printf("hexref mesh: levels raised by %d from %d: %s\n", result.levels_raised,
                 result.tolerance.levels - result.levels_raised, result.raise_reason.c_str());

@@ -17,5 +17,8 @@ int cmd_compare(const std::vector<std::string>& args);
 
 // Reads every file (several objects per file allowed), validates and orients them (S2-S7).
 LoadedInput load_surfaces(const std::vector<std::string>& files, std::vector<std::string>& read_notes);
+// The reading half of load_surfaces (no validation): (file, surface) pairs for prepare_objects.
+std::vector<std::pair<std::string, SurfaceMesh>> read_surfaces(const std::vector<std::string>& files,
+                                                               std::vector<std::string>& read_notes);
 
 }  // namespace hexref::cli

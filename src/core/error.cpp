@@ -20,6 +20,9 @@ const char* error_kind_name(ErrorKind kind) {
     case ErrorKind::OutsideDomain: return "outside-domain";
     case ErrorKind::BadOption: return "bad-option";
     case ErrorKind::ResourceLimit: return "resource-limit";
+    case ErrorKind::TimeLimit: return "time-limit";
+    case ErrorKind::Interrupted: return "interrupted";
+    case ErrorKind::Terminated: return "terminated";
     case ErrorKind::InvariantViolated: return "invariant-violated";
     case ErrorKind::WriteFailed: return "write-failed";
     case ErrorKind::TetgenFailed: return "tetgen-failed";
@@ -30,6 +33,9 @@ const char* error_kind_name(ErrorKind kind) {
 int exit_code_for(ErrorKind kind) {
   switch (kind) {
     case ErrorKind::ResourceLimit: return 3;
+    case ErrorKind::TimeLimit: return 3;
+    case ErrorKind::Interrupted: return 130;
+    case ErrorKind::Terminated: return 143;
     case ErrorKind::InvariantViolated: return 1;
     default: return 2;
   }

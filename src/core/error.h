@@ -17,8 +17,10 @@ enum class ErrorKind {
   SelfIntersection, ObjectsIntersect, OutsideDomain,
   // Usage (exit 2)
   BadOption,
-  // Resources (exit 3)
-  ResourceLimit,
+  // Resources (exit 3): over --max-memory (estimated before allocating), out of memory, --time-limit passed
+  ResourceLimit, TimeLimit,
+  // Stopped by a signal (exit 130 for SIGINT, 143 for SIGTERM: 128 + the signal, as shells report it)
+  Interrupted, Terminated,
   // Internal failure of a stage (exit 1): an invariant that the construction should guarantee did not hold
   InvariantViolated,
   // I/O on output (exit 2)
@@ -28,7 +30,7 @@ enum class ErrorKind {
 };
 
 const char* error_kind_name(ErrorKind kind);  // e.g. "non-manifold-edge"
-int exit_code_for(ErrorKind kind);            // 1, 2 or 3
+int exit_code_for(ErrorKind kind);            // 1, 2, 3, 130 or 143
 
 class Error : public std::runtime_error {
  public:

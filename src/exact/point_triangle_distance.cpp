@@ -18,7 +18,7 @@ struct V3 {
 };
 template <class T>
 V3<T> lift(const Vec3& v) {
-  return {T(v.x), T(v.y), T(v.z)};
+  return {T{v.x}, T{v.y}, T{v.z}};  // braces: clang 14 has no parenthesised aggregate init
 }
 template <class T>
 V3<T> sub(const V3<T>& a, const V3<T>& b) {

@@ -3,8 +3,10 @@
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
+#include "core/cancel.h"
 #include "core/error.h"
 
 namespace hexref {
@@ -31,6 +33,8 @@ void sync_folder(const std::string& folder) {
     ::close(fd);
   }
 }
+
+CommitGroup* g_group = nullptr;
 
 }  // namespace
 
@@ -88,6 +92,11 @@ void AtomicFile::commit() {
     abort();
     fail(path_, "close", err);
   }
+  if (g_group) {  // the group renames (or removes) the temporary
+    done_ = true;
+    g_group->add_rename(temp_path_, path_);
+    return;
+  }
   if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
     err = errno;
     abort();
@@ -95,6 +104,48 @@ void AtomicFile::commit() {
   }
   done_ = true;
   sync_folder(folder_of(path_));
+}
+
+CommitGroup::CommitGroup() {
+  if (g_group) throw Error(ErrorKind::InvariantViolated, "nested CommitGroup");
+  g_group = this;
+}
+
+CommitGroup::~CommitGroup() {
+  if (g_group == this) g_group = nullptr;
+  if (done_) return;
+  for (const auto& r : renames_) ::unlink(r.first.c_str());
+}
+
+void CommitGroup::add_rename(std::string temp, std::string target) { renames_.emplace_back(std::move(temp), std::move(target)); }
+void CommitGroup::add_removal(std::string target) { removals_.push_back(std::move(target)); }
+
+void CommitGroup::commit() {
+  g_group = nullptr;
+  check_cancelled();  // a stop before this point: nothing at the targets (the destructor removes the temporaries)
+  sigset_t stop, old;
+  sigemptyset(&stop);
+  sigaddset(&stop, SIGINT);
+  sigaddset(&stop, SIGTERM);
+  ::pthread_sigmask(SIG_BLOCK, &stop, &old);  // past the check, finish: the signal is handled after the renames
+  for (size_t i = 0; i < renames_.size(); ++i) {
+    if (std::rename(renames_[i].first.c_str(), renames_[i].second.c_str()) != 0) {
+      const int err = errno;
+      for (size_t j = i; j < renames_.size(); ++j) ::unlink(renames_[j].first.c_str());
+      done_ = true;
+      ::pthread_sigmask(SIG_SETMASK, &old, nullptr);
+      fail(renames_[i].second, "rename", err);
+    }
+    sync_folder(folder_of(renames_[i].second));
+  }
+  for (const std::string& r : removals_) ::unlink(r.c_str());
+  done_ = true;
+  ::pthread_sigmask(SIG_SETMASK, &old, nullptr);
+}
+
+void remove_output(const std::string& path) {
+  if (g_group) g_group->add_removal(path);
+  else ::unlink(path.c_str());
 }
 
 void write_file_atomically(const std::string& path, const std::function<void(std::FILE*)>& writer) {

@@ -6,6 +6,7 @@
 #pragma once
 #include <cstdio>
 #include <functional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,31 @@ class AtomicFile {
   std::vector<char> buffer_;  // the stdio buffer (1 MiB), alive as long as file_
   bool done_ = false;
 };
+
+// All the outputs of one run appear together or not at all: while a CommitGroup is alive (one at a time, on the
+// thread that runs the writers), AtomicFile::commit() syncs and closes its temporary but leaves the rename to the
+// group, and remove_output() defers its removal. commit() then checks for a stop request (core/cancel.h) and
+// renames every temporary onto its target with SIGINT/SIGTERM blocked, so a stop or an error at any earlier point
+// leaves every target path as it was. Destroying an uncommitted group removes its temporaries.
+class CommitGroup {
+ public:
+  CommitGroup();
+  ~CommitGroup();
+  CommitGroup(const CommitGroup&) = delete;
+  CommitGroup& operator=(const CommitGroup&) = delete;
+  void commit();  // throws Error(WriteFailed) (a rename failed), or the stop error before any rename
+  // Used by AtomicFile and remove_output.
+  void add_rename(std::string temp, std::string target);
+  void add_removal(std::string target);
+
+ private:
+  std::vector<std::pair<std::string, std::string>> renames_;
+  std::vector<std::string> removals_;
+  bool done_ = false;
+};
+
+// Removes `path` (a stale companion file), at the group's commit when a CommitGroup is alive.
+void remove_output(const std::string& path);
 
 // Runs `writer` on a temporary next to `path` and renames it onto `path` when everything succeeded.
 void write_file_atomically(const std::string& path, const std::function<void(std::FILE*)>& writer);

@@ -1,4 +1,5 @@
 #include "io/hex_io_detail.h"
+#include "core/cancel.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -16,6 +17,7 @@ OutBuffer::OutBuffer(std::FILE* file, std::string path)
     : file_(file), path_(std::move(path)), buf_(new char[kCapacity]) {}
 
 void OutBuffer::flush() {
+  check_cancelled();  // a stop while writing: the exception removes the temporary (io/atomic_file.h)
   if (len_ == 0) return;
   if (std::fwrite(buf_.get(), 1, len_, file_) != len_) {
     int err = errno;

@@ -80,7 +80,24 @@ void write_hex_mesh(const std::string& path, const HexMesh& mesh, const HexWrite
   }
   main.commit();
   // A sidecar left from an earlier write would otherwise attach stale hanging nodes to this mesh.
-  if (format != "hex" && !sidecar && exists(sidecar_path(path))) ::unlink(sidecar_path(path).c_str());
+  if (format != "hex" && !sidecar && exists(sidecar_path(path))) remove_output(sidecar_path(path));
+}
+
+HexMesh read_hex_mesh_from_bytes(std::string_view data, const std::string& name) {
+  const std::string format = hex_mesh_format(name);
+  if (format.empty())
+    throw Error(ErrorKind::UnsupportedFormat,
+                "cannot read " + name + ": unknown extension (use .vtu .vtk .msh .inp .mesh .hex)", name);
+  if (data.empty()) throw Error(ErrorKind::Truncated, name + ": the file is empty", name);
+  HexMesh mesh;
+  if (format == "hex") mesh = detail::read_native(name, data);
+  else if (format == "vtk") mesh = detail::read_vtk(name, data);
+  else if (format == "vtu") mesh = detail::read_vtu(name, data);
+  else if (format == "msh") mesh = detail::read_msh(name, data);
+  else if (format == "inp") mesh = detail::read_inp(name, data);
+  else mesh = detail::read_medit(name, data);
+  detail::check_read(mesh, name);
+  return mesh;
 }
 
 HexMesh read_hex_mesh(const std::string& path) {
@@ -89,16 +106,11 @@ HexMesh read_hex_mesh(const std::string& path) {
     throw Error(ErrorKind::UnsupportedFormat,
                 "cannot read " + path + ": unknown extension (use .vtu .vtk .msh .inp .mesh .hex)", path);
   const std::string data = detail::read_whole_file(path);
-  if (data.empty()) throw Error(ErrorKind::Truncated, path + ": the file is empty", path);
-  HexMesh mesh;
-  if (format == "hex") mesh = detail::read_native(path, data);
-  else if (format == "vtk") mesh = detail::read_vtk(path, data);
-  else if (format == "vtu") mesh = detail::read_vtu(path, data);
-  else if (format == "msh") mesh = detail::read_msh(path, data);
-  else if (format == "inp") mesh = detail::read_inp(path, data);
-  else mesh = detail::read_medit(path, data);
-  if (format != "hex" && exists(sidecar_path(path))) read_sidecar(sidecar_path(path), mesh);
-  detail::check_read(mesh, path);
+  HexMesh mesh = read_hex_mesh_from_bytes(data, path);
+  if (format != "hex" && exists(sidecar_path(path))) {
+    read_sidecar(sidecar_path(path), mesh);
+    detail::check_read(mesh, path);
+  }
   return mesh;
 }
 

@@ -44,6 +44,7 @@
 // Writing is atomic (io/atomic_file.h): on failure nothing is created or replaced.
 #pragma once
 #include <string>
+#include <string_view>
 
 #include "core/hex_mesh.h"
 
@@ -61,6 +62,10 @@ void write_hex_mesh(const std::string& path, const HexMesh& mesh, const HexWrite
 // Throws Error: Unreadable, Truncated, Garbage, UnsupportedFormat, NonFinite; the message names the file and
 // the line or element. Never crashes, hangs or allocates beyond what the file size allows.
 HexMesh read_hex_mesh(const std::string& path);
+
+// The same from bytes in memory (no sidecar); `name` gives the format by its extension and names the file in
+// messages. The fuzzers' entry point.
+HexMesh read_hex_mesh_from_bytes(std::string_view data, const std::string& name);
 
 // The format key for a path: "vtu", "vtk", "msh", "inp", "mesh", "hex", or "" when unsupported.
 std::string hex_mesh_format(const std::string& path);

@@ -8,7 +8,9 @@
 #include <tbb/parallel_reduce.h>
 
 #include "invariants/face_table.h"
+#include "core/cancel.h"
 #include "octree/surface_index.h"
+#include "pipeline/resource_estimate.h"
 #include "octree/triangle_octree.h"
 #include "quality/hex_volume.h"
 #include "quality/jacobian.h"
@@ -124,7 +126,10 @@ PipelineInput make_pipeline_input(const LoadedInput& input, const Box3& domain) 
 MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& options, const ProgressCallback& progress) {
   MeshResult result;
   Stopwatch clock(result.timings);
-  auto say = [&](const std::string& s) { if (progress) progress(s); };
+  auto say = [&](const std::string& s) {
+    check_cancelled();  // between stages too (core/cancel.h)
+    if (progress) progress(s);
+  };
   result.domain = input.domain;
   const double longest = input.domain.longest_side();
   result.tolerance = options.tolerance > 0
@@ -133,6 +138,10 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
   const int levels = result.tolerance.levels;
   if (levels + options.extra_levels > Lattice::kMaxLevels)
     throw Error(ErrorKind::BadOption, "levels plus extra levels exceed " + std::to_string(Lattice::kMaxLevels));
+
+  std::vector<const SurfaceMesh*> meshes;
+  for (const SurfaceObject& o : input.objects) meshes.push_back(&o.mesh);
+  check_memory_estimate(estimate_resources(meshes, input.domain, levels, options.split), options.max_memory);
 
   say("octree");
   const SurfaceIndex surfaces(input.objects, input.nesting_depth, input.domain, levels + 1 + options.extra_levels);
@@ -143,6 +152,7 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
   // face between cells of one level, so the whole mesh goes one level deeper (at most extra_levels times).
   for (int extra = 0;; ++extra) {
     const int attempt_levels = levels + extra;
+    check_memory_estimate(estimate_resources(meshes, input.domain, attempt_levels, options.split), options.max_memory);
     const Lattice lattice(input.domain, attempt_levels);
     say("subdivision (" + std::to_string(attempt_levels) + " levels)");
     const CellTree tree(lattice, options.split, [&](LatticeIndex lo, LatticeIndex hi) {

@@ -37,6 +37,7 @@ struct MeshOptions {
   FeatureOptions features;  // S42-S45
   SmoothOptions smooth;      // S46-S57 (steps = 0: no smoothing)
   CheckLevel check = CheckLevel::Cheap;
+  uint64_t max_memory = 0;   // bytes; each attempt (also a raised one) is refused over it (resource_estimate.h); 0: none
 };
 
 struct PipelineInput {

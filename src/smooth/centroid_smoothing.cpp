@@ -1,4 +1,5 @@
 #include "smooth/centroid_smoothing.h"
+#include "core/cancel.h"
 
 #include <tbb/parallel_for.h>
 
@@ -73,6 +74,7 @@ class Smoother {
     std::vector<double> before_quality;
     double floor = 0;
     for (int step = 0; step < options_.steps; ++step) {
+      check_cancelled();
       const std::vector<Vec3> old = m_.vertices;
       tbb::parallel_for(size_t(0), n, [&](size_t v) { next[v] = new_position(old, v); });
       std::vector<uint32_t> moved_list;

@@ -1,4 +1,5 @@
 #include "subdivide/cell_tree.h"
+#include "core/cancel.h"
 
 #include <array>
 
@@ -39,6 +40,7 @@ void CellTree::split(int32_t index) {
 void CellTree::refine(const BoxPredicate& meets_surface, SplitMode mode) {
   // Breadth-first in creation order: deterministic.
   for (size_t index = 0; index < cells_.size(); ++index) {
+    check_cancelled();  // SIGINT, SIGTERM, --time-limit (core/cancel.h)
     Cell& c = cells_[index];
     const uint32_t s = size_of(c);
     c.boundary = meets_surface(c.origin, {c.origin.i + s, c.origin.j + s, c.origin.k + s});
@@ -65,6 +67,7 @@ void CellTree::balance() {
   const int64_t n = lattice_.n();
   for (int level = leaf_level(); level >= 2; --level) {
     for (size_t index = 0; index < cells_.size(); ++index) {
+      check_cancelled();
       if (!cells_[index].is_leaf() || cells_[index].level != level) continue;
       const Cell c = cells_[index];
       const int64_t s = size_of(c);

@@ -1,4 +1,5 @@
 #include "subdivide/final_split.h"
+#include "core/cancel.h"
 
 #include <algorithm>
 #include <array>
@@ -62,7 +63,10 @@ class MeshAssembler {
 
   HexMesh run() {
     decide_ambiguous_faces();
-    for (int32_t leaf : tree_.leaves()) split_leaf(tree_.cells()[leaf]);
+    for (int32_t leaf : tree_.leaves()) {
+      check_cancelled();
+      split_leaf(tree_.cells()[leaf]);
+    }
     if (plain_case_cells_) stats_.cases["0"] += plain_case_cells_;
     find_hanging_nodes();
     return std::move(mesh_);
@@ -517,7 +521,9 @@ class MeshAssembler {
   // whose constraint is that edge's midpoint or that face's bilinear centre.
   void find_hanging_nodes() {
     std::vector<HangingNode> found;  // then sorted by vertex, keeping the first found per vertex
-    for (const auto& [o, h] : lattice_boxes_) {
+    for (const auto& box : lattice_boxes_) {
+      const auto o = box.first;  // not a structured binding: clang 14 cannot capture one in the lambda below
+      const auto h = box.second;
       if (h < 2) continue;
       const uint32_t m = h / 2;
       for (int axis = 0; axis < 3; ++axis)

@@ -62,8 +62,10 @@ std::vector<Vec3> region_points(const std::vector<SurfaceObject>& objects, const
       }
     }
     if (!found)
-      throw Error(ErrorKind::InvariantViolated,
-                  "tet2hex: no point found inside object " + std::to_string(k + 1) + " for the TetGen region list",
+      throw Error(ErrorKind::TetgenFailed,
+                  "tet2hex: no point found inside object " + std::to_string(k + 1) +
+                      " for the TetGen region list (a flat, degenerate or self-intersecting surface, or thinner than "
+                      "the probe offsets everywhere)",
                   objects[k].file);
   }
   return points;

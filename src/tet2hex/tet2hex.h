@@ -40,8 +40,9 @@ struct TetgenOptions {
 double regular_tet_volume(double t);
 
 // One point strictly inside each region: result[0] in the exterior (inside `domain`), result[k] inside object k
-// and outside its children (exact check with SurfaceIndex::region_of). Throws InvariantViolated if none is
-// found for some object (a surface thinner than the probe offsets everywhere).
+// and outside its children (exact check with SurfaceIndex::region_of). Throws TetgenFailed if none is found for
+// some object (a flat or degenerate surface, or one thinner than the probe offsets everywhere): the PLC cannot
+// be handed to TetGen.
 std::vector<Vec3> region_points(const std::vector<SurfaceObject>& objects, const std::vector<int>& nesting_depth,
                                 const Box3& domain);
 

@@ -1,0 +1,48 @@
+// The resource guard of `hexref mesh`: the elements and the peak memory a run will need, estimated from the
+// levels, the split mode, the domain and the input surfaces BEFORE anything level-dependent is allocated, so that
+// an over-ambitious tolerance is refused (Error ResourceLimit, exit 3) instead of being killed for memory.
+//
+// Model (calibrated against measured runs; the constants, the runs and the measured ratio estimate/actual are in
+// spec/resources.md): the cell tree's leaves have size c = domain side / 2^(levels-1) per axis. The boundary
+// leaves are estimated by the expected number of such cells a surface crosses, B = sum over triangles of
+// area * (|nx|/(cy cz) + |ny|/(cx cz) + |nz|/(cx cy)); the adaptive tree holds about kLeavesPerBoundary * B leaves
+// (the 2:1 balance and the coarse cells around the surface), never more than the uniform tree's 8^(levels-1);
+// every leaf becomes 8 hexes and every boundary leaf 8 more. Peak memory is a fixed base plus per-hex and
+// per-input-triangle costs.
+// Arithmetic: double (an estimate; no decision of the construction depends on it).
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/surface.h"
+#include "core/vec3.h"
+#include "subdivide/cell_tree.h"
+
+namespace hexref {
+
+struct ResourceEstimate {
+  int levels = 0;
+  double boundary_leaves = 0;  // B above
+  double leaves = 0;
+  double hexes = 0;
+  double bytes = 0;            // peak resident memory of the whole run
+};
+
+ResourceEstimate estimate_resources(const std::vector<const SurfaceMesh*>& surfaces, const Box3& domain, int levels,
+                                    SplitMode split);
+
+// Physical memory (MemTotal), or the cgroup's memory.max when that is lower; 0 when unknown.
+uint64_t physical_memory_bytes();
+// The default --max-memory: half of physical_memory_bytes() (the machine is shared), 8 GiB when unknown.
+uint64_t default_memory_limit();
+
+// Throws Error(ResourceLimit) naming the estimate and the limit when estimate.bytes > limit (limit 0: no limit).
+void check_memory_estimate(const ResourceEstimate& estimate, uint64_t limit);
+
+// "1.5 GiB", "730 MiB": for messages.
+std::string format_bytes(double bytes);
+// Parses "4G", "512M", "2.5GiB", "1000000" (bytes); BadOption otherwise.
+uint64_t parse_bytes(const std::string& text, const std::string& option);
+
+}  // namespace hexref
