@@ -85,8 +85,9 @@ int fuzz_mesh_pipeline(const uint8_t* data, size_t size, const char* name) {
     MeshOptions options;
     options.levels = kLevels;
     options.extra_levels = 1;
-    options.smooth.steps = 2;
+    options.smooth.steps = 1;
     options.check = CheckLevel::Full;
+    options.max_memory = uint64_t(512) << 20;  // as the CLI's guard: an absurd domain is refused, not allocated
     (void)run_mesh_pipeline(pin, options, {});
   } catch (const Error&) {
   }

@@ -19,7 +19,7 @@ int fuzz_check_mesh(const uint8_t* data, size_t size, const char* name);
 // validated, then the whole pipeline at kLevels levels with full checks.
 int fuzz_mesh_pipeline(const uint8_t* data, size_t size, const char* name);
 
-inline constexpr size_t kMaxTriangles = 200;
-inline constexpr int kLevels = 3;
+inline constexpr size_t kMaxTriangles = 100;
+inline constexpr int kLevels = 2;  // with one extra level: 2 or 3 (a run stays well under a second with ASan)
 
 }  // namespace hexref::fuzz
