@@ -9,6 +9,7 @@
 #include "input/domain.h"
 #include "input/validate.h"
 #include "io/hex_mesh_io.h"
+#include "pipeline/resource_estimate.h"
 #include "tet2hex/tet2hex.h"
 
 namespace hexref::cli {
@@ -22,6 +23,7 @@ const std::vector<OptionSpec> kTet2HexOptions = {
     {"--switches", true, "TetGen switches used instead of pq<quality>a<volume> (p, z, A, Q are always added)"},
     {"--domain", true, "x0,y0,z0,x1,y1,z1 (default: bounding box grown by --margin, made a cube)"},
     {"--margin", true, "domain margin per side, relative to the longest side (default 0.1)"},
+    {"--max-memory", true, "refuse (exit 3) when the estimated peak memory exceeds this, e.g. 4G (default: half the physical memory)"},
     {"--help", false, "this help"},
 };
 }  // namespace
@@ -65,6 +67,9 @@ int cmd_tet2hex(const std::vector<std::string>& argv) {
     if (!(t > 0 && std::isfinite(t))) throw Error(ErrorKind::BadOption, "--tolerance must be positive");
     options.max_volume = regular_tet_volume(t);
   }
+  const uint64_t max_memory =
+      args.has("--max-memory") ? parse_bytes(*args.value("--max-memory"), "--max-memory") : default_memory_limit();
+  check_memory_estimate(estimate_tet2hex_resources(domain, options.max_volume), max_memory);
   const TetMesh tets = tetrahedralize_domain(input.objects, nesting, domain, options);
   const HexMesh mesh = tets_to_hexes(tets);
   write_hex_mesh(out, mesh);

@@ -67,6 +67,16 @@ ResourceEstimate estimate_resources(const std::vector<const SurfaceMesh*>& surfa
   return e;
 }
 
+ResourceEstimate estimate_tet2hex_resources(const Box3& domain, double max_volume) {
+  const Vec3 size = domain.size();
+  const double tets = 3.5 * size.x * size.y * size.z / max_volume;
+  ResourceEstimate e;
+  e.leaves = tets;
+  e.hexes = 4 * tets;
+  e.bytes = 16.0 * (1 << 20) + 600.0 * tets;
+  return e;
+}
+
 uint64_t physical_memory_bytes() {
   uint64_t total = 0;
   std::ifstream in("/proc/meminfo");
@@ -105,7 +115,7 @@ void check_memory_estimate(const ResourceEstimate& e, uint64_t limit) {
   char hexes[32];
   std::snprintf(hexes, sizeof hexes, "%.3g", e.hexes);
   throw Error(ErrorKind::ResourceLimit,
-              "refused before meshing: " + std::to_string(e.levels) + " levels need an estimated " +
+              "refused before meshing: " + (e.levels > 0 ? std::to_string(e.levels) + " levels need" : std::string("the run needs")) + " an estimated " +
                   format_bytes(e.bytes) + " (about " + hexes + " hexes), over the memory limit of " +
                   format_bytes(static_cast<double>(limit)) +
                   " (--max-memory); use fewer --levels or a larger --tolerance, or raise --max-memory");

@@ -32,6 +32,11 @@ struct ResourceEstimate {
 ResourceEstimate estimate_resources(const std::vector<const SurfaceMesh*>& surfaces, const Box3& domain, int levels,
                                     SplitMode split);
 
+// `hexref tet2hex` (S89): TetGen makes 2.0-3.2 tets per domain volume / max_volume in the measured runs (about
+// 550 bytes of peak memory per tet, TetGen and the 4 hexes per tet together): tets = 3.5 V / max_volume,
+// hexes = 4 tets, bytes = 16 MiB + 600 per tet (spec/resources.md). levels is left 0.
+ResourceEstimate estimate_tet2hex_resources(const Box3& domain, double max_volume);
+
 // Physical memory (MemTotal), or the cgroup's memory.max when that is lower; 0 when unknown.
 uint64_t physical_memory_bytes();
 // The default --max-memory: half of physical_memory_bytes() (the machine is shared), 8 GiB when unknown.

@@ -122,6 +122,19 @@ TEST(ResourceGuardCli, ATolerancePassesTheGuardThroughItsLevels) {
   EXPECT_NE(read_text(f.report).find("estimated_hexes"), std::string::npos);
 }
 
+TEST(ResourceGuardCli, Tet2hexIsGuardedToo) {
+  const Files f = setup("guard-tet2hex");
+  const CommandResult r = run_hexref({"tet2hex", f.surface.string(), "-o", f.mesh.string(), "--tolerance", "1e-3",
+                                      "--max-memory", "1G"});
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("error [resource-limit]"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("limit of 1 GiB"), std::string::npos) << r.output;
+  EXPECT_EQ(entries(f.dir), (std::vector<std::string>{"sphere.off"}));
+  const auto e = estimate_tet2hex_resources(Box3{{0, 0, 0}, {2, 2, 2}}, 1e-3);
+  EXPECT_EQ(e.hexes, 4 * e.leaves);
+  EXPECT_GT(e.leaves, 8 / 1e-3);  // at least one tet per max volume
+}
+
 TEST(ResourceGuardCli, BadMaxMemoryIsABadOption) {
   const CommandResult r = run_hexref({"mesh", "x.off", "-o", "x.vtu", "--max-memory", "lots"});
   EXPECT_EQ(r.exit_code, 2) << r.output;
