@@ -40,6 +40,7 @@ struct MeshOptions {
   SmoothOptions smooth;      // S46-S57 (steps = 0: no smoothing)
   OptimiseOptions optimise;  // S57+: local optimisation of the worst hexes after smoothing (sweeps = 0: off)
   CheckLevel check = CheckLevel::Cheap;
+  uint64_t max_memory = 0;   // bytes; each attempt (also a raised one) is refused over it (resource_estimate.h); 0: none
 };
 
 struct PipelineInput {

@@ -1,4 +1,5 @@
 #include "smooth/centroid_smoothing.h"
+#include "core/cancel.h"
 
 #include <tbb/parallel_for.h>
 
@@ -87,6 +88,7 @@ class Smoother {
     if (options_.min_quality > 0) quality = all_qualities(m_.vertices);
     double floor = 0;
     for (int step = 0; step < options_.steps; ++step) {
+      check_cancelled();
       old = m_.vertices;
       // Jacobi: new positions read `old` only, so they are written in place (no third array).
       tbb::parallel_for(size_t(0), n, [&](size_t v) { m_.vertices[v] = new_position(old, v); });
