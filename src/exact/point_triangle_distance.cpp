@@ -106,15 +106,13 @@ Sign compare_squared_distance(const Vec3& p, const Vec3& a, const Vec3& b, const
   return min_sign(best, decide(FaceValue{}, p, a, b, c, w));
 }
 
-namespace {
-Vec3 closest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
+Vec3 closest_point_on_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
   const Vec3 ab = b - a;
   const double len2 = dot(ab, ab);
   if (!(len2 > 0)) return a;
   const double t = std::clamp(dot(p - a, ab) / len2, 0.0, 1.0);
   return a + t * ab;
 }
-}  // namespace
 
 Vec3 closest_point(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
   // Interior: the plane projection when it falls inside (signs of the sub-triangle normals along n);
@@ -127,7 +125,7 @@ Vec3 closest_point(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
     if (dot(cross(pa, pb), n) >= 0 && dot(cross(pb, pc), n) >= 0 && dot(cross(pc, pa), n) >= 0)
       return p + (dot(pa, n) / nn) * n;
   }
-  const Vec3 q[3] = {closest_on_segment(p, a, b), closest_on_segment(p, b, c), closest_on_segment(p, c, a)};
+  const Vec3 q[3] = {closest_point_on_segment(p, a, b), closest_point_on_segment(p, b, c), closest_point_on_segment(p, c, a)};
   int k = 0;
   for (int i = 1; i < 3; ++i)
     if (dot(p - q[i], p - q[i]) < dot(p - q[k], p - q[k])) k = i;

@@ -23,6 +23,8 @@ Sign compare_squared_distance(const Vec3& p, const Vec3& a, const Vec3& b, const
 // Floating-point squared distance and closest point (robust for degenerate triangles).
 double squared_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
 Vec3 closest_point(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
+// Floating-point closest point of the segment [a, b] (a when the segment is degenerate).
+Vec3 closest_point_on_segment(const Vec3& p, const Vec3& a, const Vec3& b);
 
 // Number of compare_squared_distance quantities that needed GMP, on the calling thread (for tests/reports).
 long long distance_exact_evaluations();

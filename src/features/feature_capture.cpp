@@ -5,6 +5,7 @@
 #include <queue>
 #include <unordered_map>
 
+#include "exact/point_triangle_distance.h"
 #include "quality/jacobian.h"
 
 namespace hexref {
@@ -13,7 +14,8 @@ namespace {
 
 double distance_to_chain(const std::vector<Vec3>& chain, const Vec3& p) {
   double best = INFINITY;
-  for (size_t i = 0; i + 1 < chain.size(); ++i) best = std::min(best, norm(closest_point_on_segment(p, chain[i], chain[i + 1]) - p));
+  for (size_t i = 0; i + 1 < chain.size(); ++i)
+    best = std::min(best, norm(exact::closest_point_on_segment(p, chain[i], chain[i + 1]) - p));
   return best;
 }
 
@@ -21,7 +23,7 @@ Vec3 closest_on_chain(const std::vector<Vec3>& chain, const Vec3& p) {
   double best = INFINITY;
   Vec3 out = chain.front();
   for (size_t i = 0; i + 1 < chain.size(); ++i) {
-    const Vec3 q = closest_point_on_segment(p, chain[i], chain[i + 1]);
+    const Vec3 q = exact::closest_point_on_segment(p, chain[i], chain[i + 1]);
     if (norm(q - p) < best) best = norm(q - p), out = q;
   }
   return out;

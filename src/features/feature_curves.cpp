@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "exact/point_triangle_distance.h"
 #include "input/edge_table.h"
 
 namespace hexref {
@@ -24,13 +25,6 @@ bool segment_less(const FeatureSegment& s, const FeatureSegment& t) {
 
 }  // namespace
 
-Vec3 closest_point_on_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
-  const Vec3 d = b - a;
-  const double l2 = dot(d, d);
-  if (!(l2 > 0)) return a;
-  const double t = std::clamp(dot(p - a, d) / l2, 0.0, 1.0);
-  return a + t * d;
-}
 
 FeatureCurves::FeatureCurves(const SurfaceMesh& surface, double cos_sharp, double radius) : radius_(radius) {
   const EdgeTable edges = build_edge_table(surface);
@@ -126,41 +120,40 @@ int64_t FeatureCurves::cell_key(int64_t i, int64_t j, int64_t k) const {
   return (w(i) << 40) | (w(j) << 20) | w(k);
 }
 
-bool FeatureCurves::nearest_point(const Vec3& p, Vec3& out) const {
-  if (!(radius_ > 0)) return false;
+// The index of the nearest item within the radius (ties: the lower index) among those filed in the 27 cells
+// around p; distance2(i) is the squared distance from p to item i.
+template <class Distance2>
+uint32_t FeatureCurves::nearest_filed(const std::unordered_map<int64_t, std::vector<uint32_t>>& cells, const Vec3& p,
+                                      Distance2 distance2) const {
   const auto c = cell_of(p);
   double best = radius_ * radius_;
   uint32_t best_index = UINT32_MAX;
   for (int64_t dx = -1; dx <= 1; ++dx)
     for (int64_t dy = -1; dy <= 1; ++dy)
       for (int64_t dz = -1; dz <= 1; ++dz) {
-        const auto it = segment_cells_.find(cell_key(c[0] + dx, c[1] + dy, c[2] + dz));
-        if (it == segment_cells_.end()) continue;
+        const auto it = cells.find(cell_key(c[0] + dx, c[1] + dy, c[2] + dz));
+        if (it == cells.end()) continue;
         for (uint32_t i : it->second) {
-          const Vec3 q = closest_point_on_segment(p, segments_[i].a, segments_[i].b);
-          const double d = dot(q - p, q - p);
-          if (d < best || (d == best && i < best_index)) best = d, best_index = i, out = q;
+          const double d = distance2(i);
+          if (d < best || (d == best && i < best_index)) best = d, best_index = i;
         }
       }
-  return best_index != UINT32_MAX;
+  return best_index;
+}
+
+bool FeatureCurves::nearest_point(const Vec3& p, Vec3& out) const {
+  if (!(radius_ > 0)) return false;
+  auto on = [&](uint32_t i) { return exact::closest_point_on_segment(p, segments_[i].a, segments_[i].b); };
+  const uint32_t i = nearest_filed(segment_cells_, p, [&](uint32_t k) { const Vec3 q = on(k); return dot(q - p, q - p); });
+  if (i == UINT32_MAX) return false;
+  out = on(i);
+  return true;
 }
 
 int64_t FeatureCurves::nearest_corner(const Vec3& p) const {
   if (!(radius_ > 0)) return -1;
-  const auto c = cell_of(p);
-  double best = radius_ * radius_;
-  uint32_t best_index = UINT32_MAX;
-  for (int64_t dx = -1; dx <= 1; ++dx)
-    for (int64_t dy = -1; dy <= 1; ++dy)
-      for (int64_t dz = -1; dz <= 1; ++dz) {
-        const auto it = corner_cells_.find(cell_key(c[0] + dx, c[1] + dy, c[2] + dz));
-        if (it == corner_cells_.end()) continue;
-        for (uint32_t i : it->second) {
-          const double d = dot(corners_[i] - p, corners_[i] - p);
-          if (d < best || (d == best && i < best_index)) best = d, best_index = i;
-        }
-      }
-  return best_index == UINT32_MAX ? -1 : int64_t(best_index);
+  const uint32_t i = nearest_filed(corner_cells_, p, [&](uint32_t k) { return dot(corners_[k] - p, corners_[k] - p); });
+  return i == UINT32_MAX ? -1 : int64_t(i);
 }
 
 }  // namespace hexref

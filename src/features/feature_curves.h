@@ -45,6 +45,9 @@ class FeatureCurves {
   void build_chains(const SurfaceMesh& surface, const EdgeTable& edges, double cos_sharp,
                     const std::vector<int>& sharp_degree);
   int64_t cell_key(int64_t i, int64_t j, int64_t k) const;
+  template <class Distance2>
+  uint32_t nearest_filed(const std::unordered_map<int64_t, std::vector<uint32_t>>& cells, const Vec3& p,
+                         Distance2 distance2) const;
   std::array<int64_t, 3> cell_of(const Vec3& p) const;
 
   std::vector<FeatureSegment> segments_;
@@ -54,7 +57,5 @@ class FeatureCurves {
   std::unordered_map<int64_t, std::vector<uint32_t>> segment_cells_, corner_cells_;
 };
 
-// Closest point to p on the segment [a, b] (floating point).
-Vec3 closest_point_on_segment(const Vec3& p, const Vec3& a, const Vec3& b);
 
 }  // namespace hexref

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "examples/generators.h"
+#include "exact/point_triangle_distance.h"
 #include "features/feature_curves.h"
 #include "features/interface_quads.h"
 #include "input/domain.h"
@@ -50,7 +51,8 @@ CreaseDistance crease_distance(const PipelineInput& in, const MeshResult& r, dou
       for (int k = 0; k <= steps; ++k) {
         const Vec3 p = s.a + (double(k) / steps) * (s.b - s.a);
         double best = INFINITY;
-        for (const FeatureSegment& e : mesh_edges) best = std::min(best, norm(closest_point_on_segment(p, e.a, e.b) - p));
+        for (const FeatureSegment& e : mesh_edges)
+          best = std::min(best, norm(exact::closest_point_on_segment(p, e.a, e.b) - p));
         d.max = std::max(d.max, best);
         sum += best;
         ++d.samples;
