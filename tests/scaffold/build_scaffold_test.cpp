@@ -18,18 +18,7 @@ namespace {
 using testing::domain_of;
 using testing::objects_of;
 
-// SCAFFOLD_TRACE=1 prints the builder's progress lines with elapsed seconds.
-ScaffoldOptions traced() {
-  ScaffoldOptions o;
-  if (std::getenv("SCAFFOLD_TRACE")) {
-    const auto start = std::chrono::steady_clock::now();
-    o.progress = [start](const std::string& line) {
-      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::fprintf(stderr, "[%7.2fs] %s\n", t, line.c_str());
-    };
-  }
-  return o;
-}
+using testing::traced;
 
 void expect_all_invariants(const VoronoiScaffold& s) {
   for (const auto& r : s.invariants) EXPECT_TRUE(r.ok()) << r.id << ": " << (r.examples.empty() ? "" : r.examples[0].detail);

@@ -1,11 +1,15 @@
 // Helpers for the scaffold tests: objects from generated surfaces, validated as `hexref mesh` does.
 #pragma once
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "input/domain.h"
 #include "input/load_input.h"
+#include "scaffold/build_scaffold.h"
 
 namespace hexref::scaffold::testing {
 
@@ -13,6 +17,19 @@ inline std::vector<SurfaceObject> objects_of(const std::vector<SurfaceMesh>& mes
   std::vector<std::pair<std::string, SurfaceMesh>> files;
   for (size_t i = 0; i < meshes.size(); ++i) files.emplace_back("object" + std::to_string(i), meshes[i]);
   return prepare_objects(std::move(files)).objects;
+}
+
+// SCAFFOLD_TRACE=1 prints the builder's progress lines with elapsed seconds.
+inline ScaffoldOptions traced() {
+  ScaffoldOptions o;
+  if (std::getenv("SCAFFOLD_TRACE")) {
+    const auto start = std::chrono::steady_clock::now();
+    o.progress = [start](const std::string& line) {
+      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::fprintf(stderr, "[%7.2fs] %s\n", t, line.c_str());
+    };
+  }
+  return o;
 }
 
 inline Box3 domain_of(const std::vector<SurfaceObject>& objects) { return cube_around(domain_from_margin(objects, 0.1)); }

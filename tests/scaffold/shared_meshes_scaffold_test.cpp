@@ -41,17 +41,6 @@ std::vector<SurfaceMesh> side_by_side(const std::vector<std::string>& names) {
   return out;
 }
 
-ScaffoldOptions traced() {
-  ScaffoldOptions o;
-  if (std::getenv("SCAFFOLD_TRACE")) {
-    const auto start = std::chrono::steady_clock::now();
-    o.progress = [start](const std::string& line) {
-      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::fprintf(stderr, "[%7.2fs] %s\n", t, line.c_str());
-    };
-  }
-  return o;
-}
 
 void expect_scaffold(const std::vector<std::string>& names) {
   if (hexref::testing::shared_meshes_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
@@ -60,7 +49,7 @@ void expect_scaffold(const std::vector<std::string>& names) {
   ASSERT_EQ(objects.size(), names.size());
   VoronoiScaffold s;
   try {
-    s = build_voronoi_scaffold(objects, testing::domain_of(objects), traced());
+    s = build_voronoi_scaffold(objects, testing::domain_of(objects), testing::traced());
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::ScaffoldFailed);
     ::testing::Test::RecordProperty("refused", e.what());
