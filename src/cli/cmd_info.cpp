@@ -36,6 +36,7 @@ namespace {
 
 const std::vector<OptionSpec> kInfoOptions = with_level_set_options({
     {"--json", false, "print JSON instead of text"},
+    {"--write-surface", true, "with --volume / --level-set: write each isovalue's surface here (once per --iso; for hexref check --surface)", true},
     {"--help", false, "this help"},
 });
 
@@ -63,12 +64,14 @@ int cmd_info(const std::vector<std::string>& argv) {
     std::fputs(help_text("hexref info FILE... | --volume V --iso X... | --level-set NAME [--json]", kInfoOptions).c_str(), stdout);
     return 0;
   }
+  check_write_surface_usage(args);
   std::vector<std::string> notes;
   LevelSetLoad level_set;  // spec/levelset.md: --volume / --level-set instead of surface files
   if (level_set_requested(args)) level_set = load_level_set(args);
   else level_set.input = load_surfaces(args.positional(), notes);
   const LoadedInput& input = level_set.input;
   notes.insert(notes.end(), level_set.notes.begin(), level_set.notes.end());
+  if (args.has("--write-surface")) write_level_set_surfaces(args.values("--write-surface"), input);
   nlohmann::json j = objects_json(input, notes);
   if (!level_set.report.is_null()) j["level_set"] = level_set.report;
   if (args.has("--json")) {

@@ -1,11 +1,15 @@
 #include "cli/levelset_cli.h"
 
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 
 #include "core/error.h"
+#include "io/surface_writers.h"
 #include "levelset/analytic.h"
 #include "levelset/level_set_input.h"
 #include "levelset/volume_readers.h"
@@ -129,6 +133,43 @@ LevelSetLoad load_level_set(const Args& args) {
                         " kept (genus " + std::to_string(s.kept.genus) + ")");
   out.input = prepare_level_sets(surfaces);
   return out;
+}
+
+}  // namespace hexref::cli
+
+namespace hexref::cli {
+
+void check_write_surface_usage(const Args& args) {
+  const std::vector<std::string> files = args.values("--write-surface");
+  if (files.empty()) return;
+  if (!level_set_requested(args)) throw Error(ErrorKind::BadOption, "--write-surface is for --volume / --level-set");
+  const size_t isos = std::max<size_t>(1, args.values("--iso").size());
+  if (files.size() != isos)
+    throw Error(ErrorKind::BadOption, "--write-surface: give one file per isovalue (" + std::to_string(isos) +
+                                          "), not " + std::to_string(files.size()));
+  for (const std::string& f : files) {
+    std::string ext = std::filesystem::path(f).extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".stl")
+      throw Error(ErrorKind::BadOption, "--write-surface " + f + ": expected .off, .obj, .ply or .stl", f);
+  }
+}
+
+void write_level_set_surfaces(const std::vector<std::string>& files, const LoadedInput& input) {
+  // Objects come in file (isovalue) order, then component order: one group per isovalue label.
+  std::vector<SurfaceMesh> merged;
+  std::string label;
+  for (const SurfaceObject& o : input.objects) {
+    if (merged.empty() || o.file != label) merged.emplace_back(), label = o.file;
+    SurfaceMesh& m = merged.back();
+    const auto base = static_cast<uint32_t>(m.vertices.size());
+    m.vertices.insert(m.vertices.end(), o.mesh.vertices.begin(), o.mesh.vertices.end());
+    for (const Tri& t : o.mesh.triangles) m.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  }
+  if (merged.size() != files.size())
+    throw Error(ErrorKind::BadOption, "--write-surface: " + std::to_string(merged.size()) + " surfaces for " +
+                                          std::to_string(files.size()) + " files");
+  for (size_t i = 0; i < files.size(); ++i) write_surface(files[i], merged[i]);
 }
 
 }  // namespace hexref::cli

@@ -24,4 +24,10 @@ struct LevelSetLoad {
 // options, checks the expected topology, then validates and orients like surface files.
 LevelSetLoad load_level_set(const Args& args);
 
+// `hexref info --write-surface FILE` (once per isovalue, in --iso order): each isovalue's kept, validated and
+// oriented surface (all its components in one file), so `hexref check MESH --surface FILE...` can compare a mesh's
+// interfaces with the contoured surfaces. Usage errors (count, extension) are found before anything is written.
+void check_write_surface_usage(const Args& args);
+void write_level_set_surfaces(const std::vector<std::string>& files, const LoadedInput& input);
+
 }  // namespace hexref::cli
