@@ -11,6 +11,13 @@ namespace hexref {
 
 namespace {
 
+// The centre's principal axes.
+std::array<Vec3, 3> sample_frames_centre(const HexPoints& x) {
+  return {(x[1] - x[0]) + (x[2] - x[3]) + (x[5] - x[4]) + (x[6] - x[7]),
+          (x[3] - x[0]) + (x[2] - x[1]) + (x[7] - x[4]) + (x[6] - x[5]),
+          (x[4] - x[0]) + (x[5] - x[1]) + (x[6] - x[2]) + (x[7] - x[3])};
+}
+
 // The three edge vectors of the 9 samples: 8 corners, then the centre's principal axes.
 std::array<std::array<Vec3, 3>, 9> sample_frames(const HexPoints& x) {
   std::array<std::array<Vec3, 3>, 9> f;
@@ -18,9 +25,7 @@ std::array<std::array<Vec3, 3>, 9> sample_frames(const HexPoints& x) {
     const auto& n = kCornerNeighbours[c];
     f[c] = {x[n[0]] - x[c], x[n[1]] - x[c], x[n[2]] - x[c]};
   }
-  f[8] = {(x[1] - x[0]) + (x[2] - x[3]) + (x[5] - x[4]) + (x[6] - x[7]),
-          (x[3] - x[0]) + (x[2] - x[1]) + (x[7] - x[4]) + (x[6] - x[5]),
-          (x[4] - x[0]) + (x[5] - x[1]) + (x[6] - x[2]) + (x[7] - x[3])};
+  f[8] = sample_frames_centre(x);
   return f;
 }
 
@@ -39,13 +44,53 @@ std::array<double, 9> jacobian_determinants(const HexPoints& x) {
   return d;
 }
 
+namespace {
+
+// For corner c's k-th frame vector x[n] - x[c]: the index of its edge in kHexEdges, and whether that edge runs
+// c -> n (else it is n -> c and the vector is the edge's negation).
+struct FrameEdge {
+  int edge = 0;
+  bool forward = true;
+};
+constexpr std::array<std::array<FrameEdge, 3>, 8> frame_edges() {
+  std::array<std::array<FrameEdge, 3>, 8> t{};
+  for (int c = 0; c < 8; ++c)
+    for (int k = 0; k < 3; ++k)
+      for (int i = 0; i < 12; ++i) {
+        if (kHexEdges[i][0] == c && kHexEdges[i][1] == kCornerNeighbours[c][k]) t[c][k] = {i, true};
+        if (kHexEdges[i][1] == c && kHexEdges[i][0] == kCornerNeighbours[c][k]) t[c][k] = {i, false};
+      }
+  return t;
+}
+constexpr auto kFrameEdges = frame_edges();
+
+}  // namespace
+
+// Each edge vector and length is computed once (12 square roots for the corners, not 24). Bitwise the same as
+// building every frame from the corners: a - b is exactly -(b - a), and a vector and its negation have the same norm.
 double scaled_jacobian(const HexPoints& x) {
+  std::array<Vec3, 12> edge;
+  std::array<double, 12> length;
+  for (int i = 0; i < 12; ++i) {
+    edge[i] = x[kHexEdges[i][1]] - x[kHexEdges[i][0]];
+    length[i] = norm(edge[i]);
+  }
   double best = 1;
-  for (const auto& e : sample_frames(x)) {
-    const double l = norm(e[0]) * norm(e[1]) * norm(e[2]);
-    if (!(l > 0)) return -1;  // a collapsed edge or axis: degenerate
+  for (int c = 0; c < 8; ++c) {
+    Vec3 e[3];
+    double l = 1;
+    for (int k = 0; k < 3; ++k) {
+      const FrameEdge& f = kFrameEdges[c][k];
+      e[k] = f.forward ? edge[f.edge] : Vec3{-edge[f.edge].x, -edge[f.edge].y, -edge[f.edge].z};
+      l = k == 0 ? length[f.edge] : l * length[f.edge];
+    }
+    if (!(l > 0)) return -1;  // a collapsed edge: degenerate
     best = std::min(best, dot(e[0], cross(e[1], e[2])) / l);
   }
+  const auto centre = sample_frames_centre(x);
+  const double l = norm(centre[0]) * norm(centre[1]) * norm(centre[2]);
+  if (!(l > 0)) return -1;  // a collapsed axis: degenerate
+  best = std::min(best, dot(centre[0], cross(centre[1], centre[2])) / l);
   return std::max(best, -1.0);
 }
 

@@ -100,6 +100,21 @@ class Optimiser {
     return worst;
   }
 
+  // Whether every hex around v, with v at p, has a scaled Jacobian above floor; stops at the first that has not
+  // (tried first: hint, the likeliest to fail). When true, *minimum is their smallest, exactly local_min(v, p).
+  bool all_above(uint32_t v, const Vec3& p, double floor, uint32_t hint, double* minimum) const {
+    double worst = hex_quality_with(hint, v, p);
+    if (!(worst > floor)) return false;
+    for (uint32_t i = start_[v]; i < start_[v + 1]; ++i) {
+      if (items_[i] == hint) continue;
+      const double s = hex_quality_with(items_[i], v, p);
+      if (!(s > floor)) return false;
+      worst = std::min(worst, s);
+    }
+    *minimum = std::min(worst, 2.0);
+    return true;
+  }
+
   double hex_quality_with(uint32_t e, uint32_t v, const Vec3& p) const {
     HexPoints x = hex_points(m_, e);
     for (int k = 0; k < 8; ++k)
@@ -150,8 +165,8 @@ class Optimiser {
     for (double step = 0.25 * h; step >= h / 32 && !(best > f0); step *= 0.5)
       for (const Vec3& d : directions) {
         const Vec3 p = place(v, start + step * d);
-        const double f = local_min(v, p);
-        if (f > best) best = f, out = p;
+        double f;
+        if (all_above(v, p, best, worst_hex, &f)) best = f, out = p;
       }
     return best > f0 ? best - f0 : 0;
   }
