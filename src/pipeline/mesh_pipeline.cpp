@@ -215,6 +215,13 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
       optimise_worst_hexes(result.mesh, input.domain, iface, tags, surfaces, options.optimise, result.optimisation);
       clock.lap("optimisation");
     }
+    if (options.distance_fit.passes > 0 && options.smooth.project) {
+      DistanceFitOptions fit = options.distance_fit;
+      fit.min_quality = options.smooth.min_quality;
+      fit_interface_distance(result.mesh, input.domain, iface, tags, curves, surfaces, result.tolerance.rounded, fit,
+                             result.distance_fit);
+      clock.lap("distance_fit");
+    }
   }
 
   say("invariants");

@@ -17,6 +17,7 @@
 #include "invariants/mesh_invariants.h"
 #include "quality/jacobian.h"
 #include "smooth/centroid_smoothing.h"
+#include "smooth/distance_fit.h"
 #include "smooth/quality_optimisation.h"
 #include "subdivide/cell_tree.h"
 #include "subdivide/final_split.h"
@@ -39,6 +40,7 @@ struct MeshOptions {
   FeatureOptions features;  // S42-S45
   SmoothOptions smooth;      // S46-S57 (steps = 0: no smoothing)
   OptimiseOptions optimise;  // S57+: local optimisation of the worst hexes after smoothing (sweeps = 0: off)
+  DistanceFitOptions distance_fit;  // then interface vertices beyond the tolerance pulled in (passes = 0: off)
   CheckLevel check = CheckLevel::Cheap;
   uint64_t max_memory = 0;   // bytes; each attempt (also a raised one) is refused over it (resource_estimate.h); 0: none
 };
@@ -76,6 +78,7 @@ struct MeshResult {
   CaptureStats capture;
   SmoothStats smoothing;
   OptimiseStats optimisation;
+  DistanceFitStats distance_fit;
   JacobianSummary quality;  // of the output mesh (histogram included)
   std::vector<InvariantReport> invariants;
   std::vector<InterfaceTopology> interfaces;

@@ -123,6 +123,11 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
   report["optimisation"] = {{"sweeps_performed", op.sweeps_performed}, {"vertices_visited", op.vertices_visited},
                             {"moves_kept", op.moves_kept}, {"min_scaled_jacobian_before", op.min_scaled_jacobian_before},
                             {"min_scaled_jacobian_after", op.min_scaled_jacobian_after}};
+  const DistanceFitStats& fit = result.distance_fit;
+  report["distance_fit"] = {{"passes_performed", fit.passes_performed}, {"far_before", fit.far_before},
+                            {"far_after", fit.far_after}, {"moves_full", fit.moves_full},
+                            {"moves_partial", fit.moves_partial}, {"max_distance_before", fit.max_distance_before},
+                            {"max_distance_after", fit.max_distance_after}};
   nlohmann::json volumes = nlohmann::json::array();
   for (const auto& v : result.region_volumes)
     volumes.push_back({{"region", v.region}, {"mesh", v.mesh}, {"exact", v.exact},

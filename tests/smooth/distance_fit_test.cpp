@@ -1,0 +1,107 @@
+// The distance fit (smooth/distance_fit.h): interface vertices beyond a distance are pulled towards their surface,
+// no hex inverts, the minimum scaled Jacobian keeps its floor, and every moved vertex gets closer. The bundled
+// examples have no vertex beyond tau_r after smoothing, so the fit is run on an unsmoothed mesh (raw cut points)
+// with a smaller distance, which makes many vertices "far".
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "examples/generators.h"
+#include "features/interface_quads.h"
+#include "input/domain.h"
+#include "input/load_input.h"
+#include "invariants/mesh_invariants.h"
+#include "pipeline/mesh_pipeline.h"
+#include "quality/jacobian.h"
+#include "smooth/distance_fit.h"
+#include "smooth/surface_projection.h"
+
+namespace hexref {
+namespace {
+
+PipelineInput input_of(const std::string& name) {
+  const LoadedInput loaded = prepare_objects({{name, examples::example(name)}});
+  const Box3 b = domain_from_margin(loaded.objects, 0.1);
+  const Vec3 c = 0.5 * (b.lo + b.hi);
+  const double h = 0.5 * b.longest_side();
+  return make_pipeline_input(loaded, Box3{c - Vec3{h, h, h}, c + Vec3{h, h, h}});
+}
+
+double min_scaled_jacobian(const HexMesh& m) {
+  double q = 1;
+  for (size_t e = 0; e < m.hexes.size(); ++e) q = std::min(q, scaled_jacobian(m, e));
+  return q;
+}
+
+int64_t nonpositive_hexes(const HexMesh& m) {
+  int64_t n = 0;
+  for (size_t e = 0; e < m.hexes.size(); ++e) n += !corners_positive_exact(hex_points(m, e));
+  return n;
+}
+
+struct Fitted {
+  HexMesh before, after;
+  DistanceFitStats stats;
+  InterfaceSet iface;
+  double distance = 0;
+};
+
+Fitted fit(const std::string& name, int levels, double fraction_of_tau, double min_quality) {
+  const PipelineInput in = input_of(name);
+  MeshOptions o;
+  o.levels = levels;
+  o.smooth.steps = 0;
+  o.optimise.sweeps = 0;
+  o.distance_fit.passes = 0;
+  o.features.enabled = false;
+  const MeshResult r = run_mesh_pipeline(in, o, {});
+  EXPECT_TRUE(r.ok());
+  Fitted f;
+  f.before = r.mesh;
+  f.after = r.mesh;
+  f.iface = interface_quads(r.mesh, r.parent_region);
+  f.distance = fraction_of_tau * r.tolerance.rounded;
+  const SurfaceIndex surfaces(in.objects, in.nesting_depth, in.domain, levels + 1);
+  DistanceFitOptions options;
+  options.min_quality = min_quality;
+  fit_interface_distance(f.after, in.domain, f.iface, {}, {}, surfaces, f.distance, options, f.stats);
+  // Every vertex that moved is an interface vertex and is closer to its surface than before.
+  for (size_t v = 0; v < f.after.vertices.size(); ++v) {
+    if (f.after.vertices[v] == f.before.vertices[v]) continue;
+    const int object = f.iface.vertex_object[v];
+    EXPECT_GE(object, 0) << "vertex " << v << " is not on the interface";
+    if (object < 0) continue;
+    const Vec3 a = f.after.vertices[v], b = f.before.vertices[v];
+    EXPECT_LT(norm(a - project_onto_surface(surfaces, object, a)), norm(b - project_onto_surface(surfaces, object, b)))
+        << "vertex " << v;
+  }
+  return f;
+}
+
+TEST(DistanceFit, PullsFarVerticesInWithoutInvertingOrLoweringTheFloor) {
+  const Fitted f = fit("two-ellipsoids", 4, 0.3, 0.3);
+  ASSERT_GT(f.stats.far_before, 0);
+  EXPECT_LT(f.stats.far_after, f.stats.far_before);
+  EXPECT_GT(f.stats.moves_full + f.stats.moves_partial, 0);
+  EXPECT_LT(f.stats.max_distance_after, f.stats.max_distance_before);
+  EXPECT_EQ(nonpositive_hexes(f.after), 0);
+  EXPECT_GE(min_scaled_jacobian(f.after), std::min(min_scaled_jacobian(f.before), 0.3));
+  EXPECT_TRUE(check_hanging_nodes(f.after, 1e-12).ok());
+}
+
+TEST(DistanceFit, PositivityOnlyGateStillKeepsEveryHexPositive) {
+  const Fitted f = fit("torus", 4, 0.2, 0);
+  ASSERT_GT(f.stats.far_before, 0);
+  EXPECT_LT(f.stats.far_after, f.stats.far_before);
+  EXPECT_EQ(nonpositive_hexes(f.after), 0);
+}
+
+TEST(DistanceFit, NothingFarMeansNothingMoves) {
+  const Fitted f = fit("icosphere", 4, 2.0, 0.3);
+  EXPECT_EQ(f.stats.far_before, 0);
+  EXPECT_EQ(f.stats.moves_full + f.stats.moves_partial, 0);
+  EXPECT_TRUE(f.after.vertices == f.before.vertices);
+}
+
+}  // namespace
+}  // namespace hexref
