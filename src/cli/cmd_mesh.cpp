@@ -54,6 +54,7 @@ const std::vector<OptionSpec> kMeshOptions = with_level_set_options({
     {"--cut-clamp", true, "cut points stay in [c, 1-c] of their cell edge (default 0.25)"},
     {"--extra-levels", true, "levels a run may add when two surfaces share a cell (default 2)"},
     {"--split-tunnels", false, "S38 literally: while tunnel cells remain, mesh one level deeper (within --extra-levels)"},
+    {"--no-topology-raise", false, "do not mesh one level deeper (within --extra-levels) when an interface's topology differs from its surface's"},
     {"--snap-factor", true, "BOUNDARY corners within this many tolerances may be snapped across the surface to avoid a bridge piece (default 1)"},
     {"--scaffold", true, "cuboid (default) | voronoi: the start of the subdivision (S10-S22; voronoi needs --stop-after scaffold for now)"},
     {"--stop-after", true, "scaffold: write the scaffold itself (.vtu, cell-data 'cell' and 'object') and its report, no meshing"},
@@ -142,6 +143,7 @@ MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
   o.extra_levels = args.integer("--extra-levels", 2);
   if (o.extra_levels < 0 || o.extra_levels > 4) throw Error(ErrorKind::BadOption, "--extra-levels must be in [0, 4]");
   o.split_tunnels = args.has("--split-tunnels");
+  o.topology_raise = !args.has("--no-topology-raise");
   o.final_split.merge_interior = args.has("--merge-interior");
   o.snap_factor = args.number("--snap-factor", 1.0);
   if (!(o.snap_factor >= 0 && o.snap_factor <= 2)) throw Error(ErrorKind::BadOption, "--snap-factor must be in [0, 2]");
@@ -176,7 +178,7 @@ MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
                 {"optimise", o.optimise.sweeps}, {"optimise_target", o.optimise.target}, {"distance_fit", o.distance_fit.passes}, {"features", o.features.enabled}, {"feature_capture", o.features.capture},
                 {"feature_cos", o.features.cos_sharp}, {"corner_cos", o.features.cos_corner},
                 {"cut_clamp", o.final_split.cut_clamp}, {"snap_factor", o.snap_factor},
-                {"split_tunnels", o.split_tunnels}, {"merge_interior", o.final_split.merge_interior}, {"extra_levels", o.extra_levels},
+                {"split_tunnels", o.split_tunnels}, {"merge_interior", o.final_split.merge_interior}, {"extra_levels", o.extra_levels}, {"topology_raise", o.topology_raise},
                 {"tolerance_rounding", args.value("--tolerance-rounding").value_or("linear")}};
   return o;
 }
@@ -288,6 +290,7 @@ int cmd_mesh(const std::vector<std::string>& argv) {
     }
   }
   outputs_together.commit();
+  if (!result.raise_skipped.empty()) std::printf("hexref mesh: levels not raised: %s\n", result.raise_skipped.c_str());
   if (result.levels_raised)
     std::printf("hexref mesh: levels raised by %d from %d: %s\n", result.levels_raised,
                 result.tolerance.levels - result.levels_raised, result.raise_reason.c_str());

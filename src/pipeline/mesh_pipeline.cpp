@@ -185,6 +185,22 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
       result.raise_reason = "tunnel cells remained (--split-tunnels)";
       continue;
     }
+    // S38/S67: the cells are "recursively subdivided till they fall into the basic cases"; a handle or a part
+    // thinner than a cell closes or splits, which I-IFACE sees on the unsmoothed mesh already (smoothing does not
+    // change the combinatorics). One level deeper, when the budget and the memory limit allow.
+    if (options.topology_raise && extra < options.extra_levels && !input.euler.empty()) {
+      std::vector<InterfaceTopology> topology;
+      if (!check_interfaces(result.mesh, result.parent_region, input.euler, topology).ok()) {
+        const ResourceEstimate deeper = estimate_resources(meshes, input.domain, attempt_levels + 1, options.split);
+        if (options.max_memory == 0 || deeper.bytes <= static_cast<double>(options.max_memory)) {
+          result.raise_reason = "an interface's topology differed from its surface's (I-IFACE) at " +
+                                std::to_string(attempt_levels) + " levels";
+          continue;
+        }
+        result.raise_skipped = "I-IFACE failed at " + std::to_string(attempt_levels) +
+                               " levels; one level deeper would exceed the memory limit";
+      }
+    }
     result.levels_raised = extra;
     if (extra > 0) {
       const double requested = result.tolerance.requested;

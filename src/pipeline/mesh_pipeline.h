@@ -36,6 +36,7 @@ struct MeshOptions {
   FinalSplitOptions final_split;
   int extra_levels = 2;      // S38: how many levels deeper a run may go when two surfaces share a cell
   bool split_tunnels = false;  // S38 literal: go one level deeper while tunnel cells remain (costly)
+  bool topology_raise = true;  // go one level deeper while an interface's topology differs from its surface's
   double snap_factor = 1.0;  // corners within snap_factor * tolerance_rounded may be snapped (1: the BOUNDARY band)
   FeatureOptions features;  // S42-S45
   SmoothOptions smooth;      // S46-S57 (steps = 0: no smoothing)
@@ -69,6 +70,7 @@ struct MeshResult {
   RoundedTolerance tolerance;   // the levels actually used (requested + levels_raised)
   int levels_raised = 0;
   std::string raise_reason;  // why the last raise happened
+  std::string raise_skipped;  // why a wanted raise did not happen (empty: none wanted, or it happened)
   Box3 domain;
   std::vector<int> parent_region;  // per object
   CellTreeStats tree;

@@ -51,6 +51,7 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
   p["levels"] = result.tolerance.levels;
   p["levels_raised"] = result.levels_raised;
   if (result.levels_raised) p["levels_raised_because"] = result.raise_reason;
+  if (!result.raise_skipped.empty()) p["levels_not_raised_because"] = result.raise_skipped;
   p["domain"] = {vec(result.domain.lo), vec(result.domain.hi)};
   p["band"] = result.tolerance.rounded;
   report["parameters"] = p;
