@@ -17,6 +17,7 @@
 #include "invariants/mesh_invariants.h"
 #include "quality/jacobian.h"
 #include "smooth/centroid_smoothing.h"
+#include "smooth/distance_fit.h"
 #include "smooth/quality_optimisation.h"
 #include "subdivide/cell_tree.h"
 #include "subdivide/final_split.h"
@@ -35,10 +36,12 @@ struct MeshOptions {
   FinalSplitOptions final_split;
   int extra_levels = 2;      // S38: how many levels deeper a run may go when two surfaces share a cell
   bool split_tunnels = false;  // S38 literal: go one level deeper while tunnel cells remain (costly)
+  bool topology_raise = true;  // go one level deeper while an interface's topology differs from its surface's
   double snap_factor = 1.0;  // corners within snap_factor * tolerance_rounded may be snapped (1: the BOUNDARY band)
   FeatureOptions features;  // S42-S45
   SmoothOptions smooth;      // S46-S57 (steps = 0: no smoothing)
   OptimiseOptions optimise;  // S57+: local optimisation of the worst hexes after smoothing (sweeps = 0: off)
+  DistanceFitOptions distance_fit;  // then interface vertices beyond the tolerance pulled in (passes = 0: off)
   CheckLevel check = CheckLevel::Cheap;
   uint64_t max_memory = 0;   // bytes; each attempt (also a raised one) is refused over it (resource_estimate.h); 0: none
 };
@@ -67,6 +70,7 @@ struct MeshResult {
   RoundedTolerance tolerance;   // the levels actually used (requested + levels_raised)
   int levels_raised = 0;
   std::string raise_reason;  // why the last raise happened
+  std::string raise_skipped;  // why a wanted raise did not happen (empty: none wanted, or it happened)
   Box3 domain;
   std::vector<int> parent_region;  // per object
   CellTreeStats tree;
@@ -76,6 +80,7 @@ struct MeshResult {
   CaptureStats capture;
   SmoothStats smoothing;
   OptimiseStats optimisation;
+  DistanceFitStats distance_fit;
   JacobianSummary quality;  // of the output mesh (histogram included)
   std::vector<InvariantReport> invariants;
   std::vector<InterfaceTopology> interfaces;
