@@ -16,6 +16,7 @@ namespace {
 const std::vector<OptionSpec> kCheckOptions = {
     {"--surface", true, "an input surface the mesh must conform to (repeat for several files)", true},
     {"--tolerance", true, "distance tolerance in model units (default: the longest interface edge)"},
+    {"--surface-tolerance", true, "bound on the distance from the surfaces to the interfaces (default: twice --tolerance)"},
     {"--json", false, "print the result as JSON"},
     {"--help", false, "this help"},
 };
@@ -24,7 +25,7 @@ const std::vector<OptionSpec> kCheckOptions = {
 int cmd_check(const std::vector<std::string>& argv) {
   const Args args(argv, kCheckOptions);
   if (args.has("--help")) {
-    std::fputs(help_text("hexref check MESH [--surface FILE...] [--tolerance T] [--json]\n"
+    std::fputs(help_text("hexref check MESH [--surface FILE...] [--tolerance T] [--surface-tolerance T2] [--json]\n"
                          "exit 0: every invariant holds; 1: some do not (listed); 2: unreadable input or bad usage",
                          kCheckOptions)
                    .c_str(),
@@ -36,6 +37,9 @@ int cmd_check(const std::vector<std::string>& argv) {
   CheckMeshOptions options;
   options.tolerance = args.number("--tolerance", 0);
   if (args.has("--tolerance") && !(options.tolerance > 0)) throw Error(ErrorKind::BadOption, "--tolerance must be positive");
+  options.surface_tolerance = args.number("--surface-tolerance", 0);
+  if (args.has("--surface-tolerance") && !(options.surface_tolerance > 0))
+    throw Error(ErrorKind::BadOption, "--surface-tolerance must be positive");
   SurfaceExpectation expectation;
   const bool with_surfaces = args.has("--surface");
   if (with_surfaces) {
@@ -57,7 +61,7 @@ int cmd_check(const std::vector<std::string>& argv) {
     j["quality"] = {{"min_scaled_jacobian", q.min_scaled_jacobian}, {"mean_scaled_jacobian", q.mean_scaled_jacobian},
                     {"inverted", q.inverted}};
     if (with_surfaces)
-      j["distances"] = {{"tolerance", result.tolerance},
+      j["distances"] = {{"tolerance", result.tolerance}, {"surface_tolerance", result.surface_tolerance},
                         {"max_distance_mesh_to_surface", result.max_distance_mesh_to_surface},
                         {"max_distance_surface_to_mesh", result.max_distance_surface_to_mesh}};
     nlohmann::json inv = nlohmann::json::array();
@@ -73,8 +77,9 @@ int cmd_check(const std::vector<std::string>& argv) {
       for (const auto& e : r.examples) std::printf("           %s\n", e.detail.c_str());
     }
     if (with_surfaces)
-      std::printf("distances: mesh to surface %.6g, surface to mesh %.6g, tolerance %.6g\n",
-                  result.max_distance_mesh_to_surface, result.max_distance_surface_to_mesh, result.tolerance);
+      std::printf("distances: mesh to surface %.6g (tolerance %.6g), surface to mesh %.6g (surface tolerance %.6g)\n",
+                  result.max_distance_mesh_to_surface, result.tolerance, result.max_distance_surface_to_mesh,
+                  result.surface_tolerance);
     std::printf("%s\n", result.ok() ? "all invariants hold" : "some invariants do not hold");
   }
   return result.ok() ? 0 : 1;

@@ -97,6 +97,7 @@ CheckMeshResult check_mesh(const HexMesh& mesh, const SurfaceExpectation* surfac
     for (const auto& q : quads)
       for (int i = 0; i < 4; ++i)
         result.tolerance = std::max(result.tolerance, norm(mesh.vertices[q[i]] - mesh.vertices[q[(i + 1) % 4]]));
+  result.surface_tolerance = options.surface_tolerance > 0 ? options.surface_tolerance : 2 * result.tolerance;
   Box3 domain = result.bounds;
   for (const auto& o : surfaces->objects)
     for (const Vec3& p : o.mesh.vertices)
@@ -111,8 +112,9 @@ CheckMeshResult check_mesh(const HexMesh& mesh, const SurfaceExpectation* surfac
   std::vector<InterfaceTopology> topology;
   inv.push_back(check_interfaces(mesh, parent, surfaces->euler, topology, !box_domain));
 
-  // I-DIST: two-sided distance between the interfaces and the surfaces, within the tolerance.
-  InvariantReport dist{"I-DIST", "interfaces and surfaces lie within the tolerance of each other (both ways)", 0, 0, {}};
+  // I-DIST: two-sided distance: the interfaces within the tolerance of the surfaces, the surfaces within the
+  // surface tolerance (default twice it) of the interfaces.
+  InvariantReport dist{"I-DIST", "interface vertices lie within the tolerance of the surfaces, surface vertices within the surface tolerance (default 2x) of the interfaces", 0, 0, {}};
   SurfaceMesh iface;
   iface.vertices = mesh.vertices;
   for (const auto& q : quads) {
@@ -143,9 +145,9 @@ CheckMeshResult check_mesh(const HexMesh& mesh, const SurfaceExpectation* surfac
                   result.max_distance_mesh_to_surface, result.tolerance);
     dist.add_violation(-1, buf);
   }
-  if (result.max_distance_surface_to_mesh > result.tolerance) {
-    std::snprintf(buf, sizeof buf, "a surface vertex lies %.6g from the interfaces (tolerance %.6g)",
-                  result.max_distance_surface_to_mesh, result.tolerance);
+  if (result.max_distance_surface_to_mesh > result.surface_tolerance) {
+    std::snprintf(buf, sizeof buf, "a surface vertex lies %.6g from the interfaces (surface tolerance %.6g)",
+                  result.max_distance_surface_to_mesh, result.surface_tolerance);
     dist.add_violation(-1, buf);
   }
   inv.push_back(dist);

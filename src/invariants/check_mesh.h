@@ -20,12 +20,17 @@ struct SurfaceExpectation {
 
 struct CheckMeshOptions {
   double tolerance = 0;  // model units; 0 = the longest edge of an interface quad (the mesh's own resolution)
+  // I-DIST's bound from the surfaces to the interfaces; 0 = twice the tolerance. The chords of a mesh of edge h
+  // cut off surface tips and ridges narrower than h, so a surface vertex can lie farther from the interface
+  // than any interface vertex lies from the surface (the acceptance of issue 4: tau one way, 2 tau the other).
+  double surface_tolerance = 0;
 };
 
 struct CheckMeshResult {
   std::vector<InvariantReport> invariants;
   Box3 bounds;                          // the mesh's bounding box, taken as the domain
   double tolerance = 0;                 // the tolerance used
+  double surface_tolerance = 0;         // the bound used from the surfaces to the interfaces
   double max_distance_mesh_to_surface = 0, max_distance_surface_to_mesh = 0;
   bool ok() const {
     for (const auto& r : invariants)

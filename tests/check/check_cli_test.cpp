@@ -4,6 +4,8 @@
 
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "examples/generators.h"
 #include "io/hex_mesh_io.h"
 #include "io/surface_writers.h"
@@ -98,6 +100,35 @@ TEST(CheckCli, CatchesVertexMovedFarFromTheSurface) {
   // Move every vertex of the interface outwards by scaling: the mesh stays valid but leaves the surface.
   for (Vec3& p : m.vertices) p = 1.3 * p;
   expect_caught("far", m, "I-DIST");
+}
+
+// I-DIST is one-sided: a surface spike the interface's chords cut off may lie up to 2T (--surface-tolerance) from
+// the interfaces, while interface vertices must lie within T of the surface.
+TEST(CheckCli, SurfaceToInterfaceBoundIsTwiceTheToleranceUnlessGiven) {
+  const auto json_of = [](const testing::CommandResult& r) {
+    const size_t brace = r.output.find('{');
+    return nlohmann::json::parse(r.output.substr(brace == std::string::npos ? 0 : brace));
+  };
+  const auto base = run_hexref({"check", fixture().mesh.string(), "--surface", fixture().surface.string(), "--json"});
+  ASSERT_EQ(base.exit_code, 0) << base.output;
+  const double t = json_of(base)["distances"]["tolerance"].get<double>();
+  SurfaceMesh spiked = examples::icosphere({0.013, 0.021, 0.007}, 1.0, 3);
+  size_t tip = 0;
+  for (size_t i = 0; i < spiked.vertices.size(); ++i)
+    if (spiked.vertices[i].x > spiked.vertices[tip].x) tip = i;
+  spiked.vertices[tip].x += 1.6 * t;
+  const auto surface = fixture().dir / "spiked.off";
+  write_surface(surface.string(), spiked);
+  const auto lenient = run_hexref({"check", fixture().mesh.string(), "--surface", surface.string(), "--json"});
+  const nlohmann::json d = json_of(lenient)["distances"];
+  ASSERT_GT(d["max_distance_surface_to_mesh"].get<double>(), t) << lenient.output;
+  ASSERT_LT(d["max_distance_surface_to_mesh"].get<double>(), 2 * t) << lenient.output;
+  EXPECT_LE(d["max_distance_mesh_to_surface"].get<double>(), t) << lenient.output;
+  EXPECT_EQ(lenient.exit_code, 0) << lenient.output;
+  const auto strict = run_hexref({"check", fixture().mesh.string(), "--surface", surface.string(),
+                                  "--surface-tolerance", std::to_string(t)});
+  EXPECT_EQ(strict.exit_code, 1) << strict.output;
+  EXPECT_NE(strict.output.find("I-DIST   FAILED"), std::string::npos) << strict.output;
 }
 
 TEST(CheckCli, UnreadableInputIsExitTwo) {
