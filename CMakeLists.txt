@@ -27,6 +27,7 @@ if(HEXREF_ASAN)
 endif()
 if(HEXREF_TSAN)
   add_compile_options(-fsanitize=thread)
+  add_compile_definitions(HEXREF_PARALLEL_STD_THREADS)  # TSan cannot see inside libtbb.so (core/parallel.h)
   add_link_options(-fsanitize=thread)
 endif()
 

@@ -1,4 +1,3 @@
-#include <tbb/global_control.h>
 #include <unistd.h>
 
 #include <cctype>
@@ -14,6 +13,7 @@
 #include "core/error.h"
 #include "input/domain.h"
 #include "core/cancel.h"
+#include "core/parallel.h"
 #include "io/atomic_file.h"
 #include "io/hex_mesh_io.h"
 #include "report/cross_section.h"
@@ -231,11 +231,11 @@ int cmd_mesh(const std::vector<std::string>& argv) {
   if (scaffold == "voronoi" && !stop_after_scaffold)
     throw Error(ErrorKind::BadOption, "--scaffold voronoi: meshing on the Voronoi scaffold (issue 5 part 5: subdivision of "
                                       "general tri-linear hexes) is not built; --stop-after scaffold writes the scaffold");
-  std::unique_ptr<tbb::global_control> threads;
+  std::unique_ptr<ThreadLimit> threads;
   if (args.has("--threads")) {
     const int n = args.integer("--threads", 1);
     if (n < 1) throw Error(ErrorKind::BadOption, "--threads must be at least 1");
-    threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, n);
+    threads = std::make_unique<ThreadLimit>(n);
     parameters["threads"] = n;
   }
 

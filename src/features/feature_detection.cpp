@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include <tbb/parallel_for.h>
+#include "core/parallel.h"
 
 #include <cmath>
 
@@ -33,7 +33,7 @@ std::vector<FeatureTag> detect_features(const HexMesh& mesh, const InterfaceSet&
                                         double radius, const FeatureOptions& options, FeatureStats& stats) {
   std::vector<FeatureTag> tags(mesh.vertices.size(), FeatureTag::Smooth);
   if (!options.enabled) return tags;
-  tbb::parallel_for(size_t(0), mesh.vertices.size(), [&](size_t v) {
+  parallel_for(size_t(0), mesh.vertices.size(), [&](size_t v) {
     const int k = iface.vertex_object[v];
     if (k < 0) return;
     const TriangleOctree& tree = surfaces.octree(k);

@@ -1,4 +1,4 @@
-#include <tbb/parallel_for.h>
+#include "core/parallel.h"
 
 #include <algorithm>
 #include <iterator>
@@ -87,7 +87,7 @@ InvariantReport check_volume(const HexMesh& mesh, const Box3& domain, double rel
   InvariantReport r{"I-VOL", "hex volumes sum to the domain volume", 0, 0, {}};
   // Volumes in parallel, summed in hex order: the floating sum does not depend on the thread count.
   std::vector<double> volume(mesh.hexes.size());
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, mesh.hexes.size(), 2048), [&](const tbb::blocked_range<size_t>& b) {
+  parallel_for(IndexRange(0, mesh.hexes.size(), 2048), [&](const IndexRange& b) {
     for (size_t e = b.begin(); e != b.end(); ++e) volume[e] = hex_volume(mesh.vertices, mesh.hexes[e]);
   });
   double sum = 0;

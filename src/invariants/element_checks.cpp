@@ -1,4 +1,4 @@
-#include <tbb/parallel_for.h>
+#include "core/parallel.h"
 
 #include <algorithm>
 #include <numeric>
@@ -25,7 +25,7 @@ bool ids_valid(const HexMesh& mesh, const Hex& h) {
 
 std::vector<int8_t> nonpositive_corners(const HexMesh& mesh) {
   std::vector<int8_t> bad_corner(mesh.hexes.size(), -1);
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, mesh.hexes.size(), 1024), [&](const tbb::blocked_range<size_t>& b) {
+  parallel_for(IndexRange(0, mesh.hexes.size(), 1024), [&](const IndexRange& b) {
     for (size_t e = b.begin(); e != b.end(); ++e) {
       const Hex& h = mesh.hexes[e];
       if (!ids_valid(mesh, h)) { bad_corner[e] = 8; continue; }

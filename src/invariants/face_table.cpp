@@ -1,6 +1,6 @@
 #include "invariants/face_table.h"
 
-#include <tbb/parallel_for.h>
+#include "core/parallel.h"
 
 #include <algorithm>
 #include <climits>
@@ -82,7 +82,7 @@ FaceTable::FaceTable(const HexMesh& mesh, Faces which) {
         entries_[fill[bucket_of(k[0])]++] = Entry{{k[1], k[2], k[3]}, static_cast<uint32_t>(e * 6 + f)};
       }
   }
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, buckets, 4096), [&](const tbb::blocked_range<size_t>& r) {
+  parallel_for(IndexRange(0, buckets, 4096), [&](const IndexRange& r) {
     for (size_t b = r.begin(); b != r.end(); ++b)
       std::sort(entries_.begin() + offsets_[b], entries_.begin() + offsets_[b + 1], rest_less);
   });

@@ -6,8 +6,7 @@
 #include <chrono>
 #include <cmath>
 
-#include <tbb/parallel_for.h>
-#include <tbb/parallel_reduce.h>
+#include "core/parallel.h"
 
 #include "invariants/face_table.h"
 #include "core/cancel.h"
@@ -71,9 +70,9 @@ SurfaceMesh interface_triangles(const HexMesh& mesh) {
 // max over i in [0, n) of f(i), in parallel; max is order-independent, so the result is deterministic.
 template <class F>
 double parallel_max(size_t n, double init, F f) {
-  return tbb::parallel_reduce(
-      tbb::blocked_range<size_t>(0, n, 256), init,
-      [&](const tbb::blocked_range<size_t>& r, double m) {
+  return parallel_reduce(
+      IndexRange(0, n, 256), init,
+      [&](const IndexRange& r, double m) {
         for (size_t i = r.begin(); i != r.end(); ++i) m = std::max(m, f(i));
         return m;
       },
@@ -105,7 +104,7 @@ void measure_volumes(const PipelineInput& input, MeshResult& result) {
   // Volumes in parallel, summed in hex order (the floating sum must not depend on the thread count).
   const HexMesh& m = result.mesh;
   std::vector<double> volume(m.hexes.size());
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, m.hexes.size(), 2048), [&](const tbb::blocked_range<size_t>& r) {
+  parallel_for(IndexRange(0, m.hexes.size(), 2048), [&](const IndexRange& r) {
     for (size_t e = r.begin(); e != r.end(); ++e) volume[e] = hex_volume(m.vertices, m.hexes[e]);
   });
   for (size_t e = 0; e < m.hexes.size(); ++e) result.region_volumes[m.region[e]].mesh += volume[e];

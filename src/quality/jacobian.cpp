@@ -1,6 +1,6 @@
 #include "quality/jacobian.h"
 
-#include <tbb/parallel_for.h>
+#include "core/parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -92,7 +92,7 @@ JacobianSummary summarize(const HexMesh& mesh, Positive positive_of) {
   const size_t n = mesh.hexes.size();
   std::vector<double> sj(n), cond(n), ratio(n);
   std::vector<char> positive(n);
-  tbb::parallel_for(size_t(0), n, [&](size_t e) {
+  parallel_for(size_t(0), n, [&](size_t e) {
     const HexPoints x = hex_points(mesh, e);
     sj[e] = scaled_jacobian(x);
     cond[e] = condition_number(x);

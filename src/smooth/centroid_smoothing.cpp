@@ -1,7 +1,7 @@
 #include "smooth/centroid_smoothing.h"
 #include "core/cancel.h"
 
-#include <tbb/parallel_for.h>
+#include "core/parallel.h"
 
 #include <algorithm>
 #include <array>
@@ -91,7 +91,7 @@ class Smoother {
       check_cancelled();
       old = m_.vertices;
       // Jacobi: new positions read `old` only, so they are written in place (no third array).
-      tbb::parallel_for(size_t(0), n, [&](size_t v) { m_.vertices[v] = new_position(old, v); });
+      parallel_for(size_t(0), n, [&](size_t v) { m_.vertices[v] = new_position(old, v); });
       std::vector<uint32_t> moved_list;
       for (size_t v = 0; v < n; ++v) {
         moved[v] = !(m_.vertices[v] == old[v]);
@@ -117,7 +117,7 @@ class Smoother {
       }
       for (;;) {
         std::vector<char> bad(check.size());
-        tbb::parallel_for(size_t(0), check.size(), [&](size_t i) {
+        parallel_for(size_t(0), check.size(), [&](size_t i) {
           const HexPoints x = hex_points(m_, check[i]);
           bad[i] = !corners_positive_exact(x);
           if (!bad[i] && options_.min_quality > 0) {
@@ -396,7 +396,7 @@ class Smoother {
 
   std::vector<double> all_qualities(const std::vector<Vec3>& x) const {
     std::vector<double> q(m_.hexes.size());
-    tbb::parallel_for(size_t(0), m_.hexes.size(), [&](size_t e) {
+    parallel_for(size_t(0), m_.hexes.size(), [&](size_t e) {
       HexPoints p;
       for (int k = 0; k < 8; ++k) p[k] = x[m_.hexes[e][k]];
       q[e] = scaled_jacobian(p);

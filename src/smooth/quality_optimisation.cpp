@@ -1,6 +1,6 @@
 #include "smooth/quality_optimisation.h"
 
-#include <tbb/parallel_for.h>
+#include "core/parallel.h"
 
 #include <algorithm>
 #include <array>
@@ -28,7 +28,7 @@ class Optimiser {
   void run() {
     std::vector<double> q(m_.hexes.size());
     for (int sweep = 0; sweep < options_.sweeps; ++sweep) {
-      tbb::parallel_for(size_t(0), m_.hexes.size(), [&](size_t e) { q[e] = scaled_jacobian(hex_points(m_, e)); });
+      parallel_for(size_t(0), m_.hexes.size(), [&](size_t e) { q[e] = scaled_jacobian(hex_points(m_, e)); });
       std::vector<std::pair<double, uint32_t>> worst;
       for (size_t e = 0; e < q.size(); ++e)
         if (q[e] < options_.target) worst.push_back({q[e], static_cast<uint32_t>(e)});
@@ -177,7 +177,7 @@ class Optimiser {
 
 double minimum_scaled_jacobian(const HexMesh& mesh) {
   std::vector<double> q(mesh.hexes.size());
-  tbb::parallel_for(size_t(0), mesh.hexes.size(), [&](size_t e) { q[e] = scaled_jacobian(hex_points(mesh, e)); });
+  parallel_for(size_t(0), mesh.hexes.size(), [&](size_t e) { q[e] = scaled_jacobian(hex_points(mesh, e)); });
   return q.empty() ? 1.0 : *std::min_element(q.begin(), q.end());
 }
 

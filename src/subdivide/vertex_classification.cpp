@@ -1,7 +1,7 @@
 #include "subdivide/vertex_classification.h"
 #include "core/cancel.h"
 
-#include <tbb/parallel_for.h>
+#include "core/parallel.h"
 
 #include <algorithm>
 
@@ -31,7 +31,7 @@ CornerField classify_leaf_corners(const CellTree& tree, const SurfaceIndex& surf
     if (tree.cells()[leaf].level == tree.leaf_level())
       for (int c = 0; c < 8; ++c) needs_distance[*field.index.find(Lattice::key(tree.corner(tree.cells()[leaf], c)))] = 1;
   const Lattice& lattice = tree.lattice();
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, keys.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
+  parallel_for(IndexRange(0, keys.size(), 256), [&](const IndexRange& r) {
     check_cancelled();  // TBB cancels the other chunks and rethrows here
     for (size_t i = r.begin(); i != r.end(); ++i) {
       const Vec3 p = lattice.point(field.points[i]);

@@ -1,6 +1,7 @@
 #include "support/test_support.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <sys/wait.h>
@@ -11,6 +12,8 @@ namespace hexref::testing {
 std::filesystem::path source_dir() { return HEXREF_SOURCE_DIR; }
 
 std::filesystem::path shared_meshes_dir() {
+  // HEXREF_SHARED_DATA=0 runs the suites as on a fresh clone (CI), e.g. to measure what CI runs.
+  if (const char* use = std::getenv("HEXREF_SHARED_DATA"); use && std::string(use) == "0") return {};
   std::filesystem::path p = source_dir().parent_path() / "shared" / "data" / "meshes";
   return std::filesystem::is_directory(p) ? p : std::filesystem::path();
 }

@@ -7,7 +7,7 @@
 namespace hexref::testing {
 
 std::filesystem::path source_dir();               // the repository root
-std::filesystem::path shared_meshes_dir();        // ../shared/data/meshes, or empty when absent
+std::filesystem::path shared_meshes_dir();        // ../shared/data/meshes, or empty when absent or HEXREF_SHARED_DATA=0
 std::filesystem::path scratch_dir(const std::string& name);  // a fresh empty folder under the build tree
 
 struct CommandResult {
