@@ -28,7 +28,10 @@ BackendRun run_with_backend(const fs::path& dir, const fs::path& in, const std::
   EXPECT_EQ(run.result.exit_code, 0) << backend << ": " << run.result.output;
   EXPECT_EQ(check.exit_code, 0) << backend << ": " << check.output;
   run.report.erase("timings_s");
-  return {read_text(out), run.report.dump(), check.output};
+  std::string check_output = check.output;  // without the file name, which differs
+  const std::string name = out.string();
+  for (size_t at; (at = check_output.find(name)) != std::string::npos;) check_output.replace(at, name.size(), "OUT");
+  return {read_text(out), run.report.dump(), check_output};
 }
 
 TEST(ParallelBackends, StdThreadsAndTbbGiveIdenticalMeshes) {
