@@ -2,8 +2,9 @@
 // only sample_delaunay_cgal.cpp includes CGAL.
 //
 // Arithmetic: CGAL Exact_predicates_inexact_constructions_kernel: every combinatorial decision (the
-// triangulation, the co-spherical test) is exact; circumcentres are rounded constructions, used only as
-// candidate sites whose every use is then decided exactly.
+// triangulation, the co-spherical test) is exact; circumcentres are rounded constructions (exact rationals, rounded
+// once, for a sliver whose rounded determinant vanishes), used only as candidate sites whose every use is then
+// decided exactly.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -15,7 +16,7 @@ namespace hexref::scaffold {
 
 struct DelaunayTet {
   std::array<uint32_t, 4> samples;  // sample indices
-  Vec3 circumcentre;                // rounded construction: the Voronoi vertex dual to this tet
+  Vec3 circumcentre;                // rounded construction: the Voronoi vertex dual to this tet (finite)
   double radius2 = 0;               // squared distance from circumcentre to samples[0] (double)
 };
 
