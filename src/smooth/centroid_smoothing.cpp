@@ -1,42 +1,23 @@
 #include "smooth/centroid_smoothing.h"
-#include "core/cancel.h"
-
-#include "core/parallel.h"
 
 #include <algorithm>
 #include <array>
 #include <functional>
 #include <map>
 
+#include "core/cancel.h"
 #include "core/flat_map.h"
+#include "core/parallel.h"
 #include "exact/point_triangle_distance.h"
 #include "octree/triangle_octree.h"
 #include "quality/jacobian.h"
+#include "smooth/csr.h"
 
 namespace hexref {
 
 namespace {
 
 enum class Role : uint8_t { Volume, Interface, Crease, Fixed, BoxFace, BoxEdge, Hanging };
-
-struct Csr {
-  std::vector<uint32_t> start, items;
-  std::pair<const uint32_t*, const uint32_t*> of(size_t v) const {
-    return {items.data() + start[v], items.data() + start[v + 1]};
-  }
-};
-
-template <class Each>
-Csr build_csr(size_t n, size_t m, Each each) {  // each(i, emit(v)) for i < m: item i belongs to vertices v
-  Csr c;
-  c.start.assign(n + 1, 0);
-  for (size_t i = 0; i < m; ++i) each(i, [&](uint32_t v) { ++c.start[v + 1]; });
-  for (size_t v = 0; v < n; ++v) c.start[v + 1] += c.start[v];
-  c.items.resize(c.start.back());
-  std::vector<uint32_t> fill(c.start.begin(), c.start.end() - 1);
-  for (size_t i = 0; i < m; ++i) each(i, [&](uint32_t v) { c.items[fill[v]++] = static_cast<uint32_t>(i); });
-  return c;
-}
 
 Vec3 centroid4(const std::vector<Vec3>& x, const std::array<uint32_t, 4>& q) {
   return 0.25 * ((x[q[0]] + x[q[1]]) + (x[q[2]] + x[q[3]]));
@@ -55,9 +36,7 @@ class Smoother {
       : m_(mesh), domain_(domain), iface_(iface), tags_(tags), surfaces_(surfaces), options_(options), stats_(stats),
         curves_(curves) {
     const size_t n = m_.vertices.size();
-    v2h_ = build_csr(n, m_.hexes.size(), [&](size_t e, auto emit) {
-      for (uint32_t v : m_.hexes[e]) emit(v);
-    });
+    v2h_ = vertex_hexes(m_);
     classify();
     for (size_t v = 0; v < n; ++v)
       if (iface_.vertex_object[v] >= 0) iface_vertices_.push_back(static_cast<uint32_t>(v));

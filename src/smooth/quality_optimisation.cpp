@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "quality/jacobian.h"
+#include "smooth/csr.h"
 #include "smooth/surface_projection.h"
 
 namespace hexref {
@@ -55,15 +56,9 @@ class Optimiser {
 
  private:
   void build_vertex_hexes() {
-    const size_t n = m_.vertices.size();
-    start_.assign(n + 1, 0);
-    for (const Hex& h : m_.hexes)
-      for (uint32_t v : h) ++start_[v + 1];
-    for (size_t v = 0; v < n; ++v) start_[v + 1] += start_[v];
-    items_.resize(start_.back());
-    std::vector<uint32_t> fill(start_.begin(), start_.end() - 1);
-    for (size_t e = 0; e < m_.hexes.size(); ++e)
-      for (uint32_t v : m_.hexes[e]) items_[fill[v]++] = static_cast<uint32_t>(e);
+    Csr around = vertex_hexes(m_);
+    start_ = std::move(around.start);
+    items_ = std::move(around.items);
   }
 
   void classify(const Box3& domain, const InterfaceSet& iface, const std::vector<FeatureTag>& tags) {
