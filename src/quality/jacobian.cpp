@@ -129,6 +129,12 @@ bool corners_positive_exact(const HexPoints& x) {
 double scaled_jacobian(const HexMesh& mesh, size_t e) { return scaled_jacobian(hex_points(mesh, e)); }
 double condition_number(const HexMesh& mesh, size_t e) { return condition_number(hex_points(mesh, e)); }
 
+double minimum_scaled_jacobian(const HexMesh& mesh) {
+  std::vector<double> q(mesh.hexes.size());
+  parallel_for(size_t(0), mesh.hexes.size(), [&](size_t e) { q[e] = scaled_jacobian(hex_points(mesh, e)); });
+  return q.empty() ? 1.0 : *std::min_element(q.begin(), q.end());
+}
+
 namespace {
 
 // positive(e, x) decides whether hex e has all corners positive; evaluated in parallel with the metrics.

@@ -38,6 +38,8 @@ double edge_ratio(const HexPoints& x);
 bool corners_positive_exact(const HexPoints& x);
 
 double scaled_jacobian(const HexMesh& mesh, size_t hex);
+// The smallest scaled Jacobian of the mesh (1 when it has no hex); in parallel, the same for every thread count.
+double minimum_scaled_jacobian(const HexMesh& mesh);
 double condition_number(const HexMesh& mesh, size_t hex);
 
 struct JacobianSummary {

@@ -5,6 +5,7 @@
 
 #include "quality/jacobian.h"
 #include "smooth/csr.h"
+#include "smooth/pinned_vertices.h"
 #include "smooth/surface_projection.h"
 
 namespace hexref {
@@ -19,12 +20,11 @@ class DistanceFit {
       : m_(mesh), iface_(iface), tags_(tags), curves_(curves), surfaces_(surfaces), tolerance_(tolerance),
         options_(options), stats_(stats) {
     build_vertex_hexes();
-    pin(domain);
+    pinned_ = pinned_vertices(m_, domain);
   }
 
   void run() {
-    mesh_minimum_ = 1;
-    for (size_t e = 0; e < m_.hexes.size(); ++e) mesh_minimum_ = std::min(mesh_minimum_, scaled_jacobian(hex_points(m_, e)));
+    mesh_minimum_ = minimum_scaled_jacobian(m_);
     const std::vector<uint32_t> far = far_vertices(stats_.max_distance_before);
     stats_.far_before = static_cast<int64_t>(far.size());
     for (int pass = 0; pass < options_.passes && !far.empty(); ++pass) {
@@ -42,21 +42,6 @@ class DistanceFit {
     Csr around = vertex_hexes(m_);
     start_ = std::move(around.start);
     items_ = std::move(around.items);
-  }
-
-  void pin(const Box3& domain) {
-    const size_t n = m_.vertices.size();
-    pinned_.assign(n, 0);
-    for (const HangingNode& h : m_.hanging) {
-      pinned_[h.vertex] = 1;
-      for (int k = 0; k < h.kind; ++k) pinned_[h.masters[k]] = 1;
-    }
-    for (size_t v = 0; v < n; ++v) {
-      const Vec3& p = m_.vertices[v];
-      for (int a = 0; a < 3; ++a)
-        if (p[a] == domain.lo[a] || p[a] == domain.hi[a]) pinned_[v] = 1;
-      if (start_[v] == start_[v + 1]) pinned_[v] = 1;
-    }
   }
 
   // The interface vertices farther than the tolerance from their own surface (ascending), and the largest distance.

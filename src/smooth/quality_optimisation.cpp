@@ -8,6 +8,7 @@
 
 #include "quality/jacobian.h"
 #include "smooth/csr.h"
+#include "smooth/pinned_vertices.h"
 #include "smooth/surface_projection.h"
 
 namespace hexref {
@@ -64,15 +65,9 @@ class Optimiser {
   void classify(const Box3& domain, const InterfaceSet& iface, const std::vector<FeatureTag>& tags) {
     const size_t n = m_.vertices.size();
     role_.assign(n, kVolume);
-    for (const HangingNode& h : m_.hanging) {
-      role_[h.vertex] = kStays;
-      for (int k = 0; k < h.kind; ++k) role_[h.masters[k]] = kStays;
-    }
+    const std::vector<char> pinned = pinned_vertices(m_, domain);
     for (size_t v = 0; v < n; ++v) {
-      if (start_[v] == start_[v + 1]) role_[v] = kStays;
-      const Vec3& p = m_.vertices[v];
-      for (int a = 0; a < 3; ++a)
-        if (p[a] == domain.lo[a] || p[a] == domain.hi[a]) role_[v] = kStays;
+      if (pinned[v]) role_[v] = kStays;
       if (role_[v] == kStays || iface.vertex_object[v] < 0) continue;
       const bool smooth = tags.empty() || tags[v] == FeatureTag::Smooth;
       role_[v] = smooth ? iface.vertex_object[v] : kStays;
@@ -185,11 +180,6 @@ class Optimiser {
   std::vector<int32_t> role_;
 };
 
-double minimum_scaled_jacobian(const HexMesh& mesh) {
-  std::vector<double> q(mesh.hexes.size());
-  parallel_for(size_t(0), mesh.hexes.size(), [&](size_t e) { q[e] = scaled_jacobian(hex_points(mesh, e)); });
-  return q.empty() ? 1.0 : *std::min_element(q.begin(), q.end());
-}
 
 }  // namespace
 

@@ -27,12 +27,6 @@ PipelineInput input_of(const std::string& name) {
   return make_pipeline_input(loaded, Box3{c - Vec3{h, h, h}, c + Vec3{h, h, h}});
 }
 
-double min_scaled_jacobian(const HexMesh& m) {
-  double q = 1;
-  for (size_t e = 0; e < m.hexes.size(); ++e) q = std::min(q, scaled_jacobian(m, e));
-  return q;
-}
-
 int64_t nonpositive_hexes(const HexMesh& m) {
   int64_t n = 0;
   for (size_t e = 0; e < m.hexes.size(); ++e) n += !corners_positive_exact(hex_points(m, e));
@@ -85,7 +79,7 @@ TEST(DistanceFit, PullsFarVerticesInWithoutInvertingOrLoweringTheFloor) {
   EXPECT_GT(f.stats.moves_full + f.stats.moves_partial, 0);
   EXPECT_LT(f.stats.max_distance_after, f.stats.max_distance_before);
   EXPECT_EQ(nonpositive_hexes(f.after), 0);
-  EXPECT_GE(min_scaled_jacobian(f.after), std::min(min_scaled_jacobian(f.before), 0.3));
+  EXPECT_GE(minimum_scaled_jacobian(f.after), std::min(minimum_scaled_jacobian(f.before), 0.3));
   EXPECT_TRUE(check_hanging_nodes(f.after, 1e-12).ok());
 }
 
