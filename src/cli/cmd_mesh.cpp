@@ -45,7 +45,7 @@ const std::vector<OptionSpec> kMeshOptions = with_level_set_options({
     {"--feature-angle", true, "degrees: normals further apart make a feature (default acos 0.9 = 25.84)"},
     {"--corner-angle", true, "degrees: a feature is a corner when a normal is within this of the crease axis (default acos 0.7 = 45.57)"},
     {"--merge-interior", false, "S58: keep interior leaves whose face and edge neighbours share their level as one hex (hanging nodes result)"},
-    {"--merge-angle", true, "boundary cell merging (S59; not built, refused)"},
+    {"--merge-angle", true, "boundary cell merging (S59): merge pairs of boundary hexes whose boundary faces' normals differ by at most DEG (off by default; creates hanging nodes)"},
     {"--check", true, "cheap (default) | full: which invariants run after meshing"},
     {"--threads", true, "worker threads (default: all cores); output is identical for every count"},
     {"--max-memory", true, "refuse (exit 3) when the estimated peak memory exceeds this, e.g. 4G (default: half the physical memory)"},
@@ -172,13 +172,17 @@ MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
   };
   o.features.cos_sharp = angle("--feature-angle", 0.9);
   o.features.cos_corner = angle("--corner-angle", 0.7);
-  if (args.has("--merge-angle")) throw Error(ErrorKind::BadOption, "--merge-angle: boundary cell merging (S59) is not built");
+  if (args.has("--merge-angle")) {
+    o.boundary_merge.max_angle_degrees = args.number("--merge-angle", 0);
+    if (!(o.boundary_merge.max_angle_degrees >= 0 && o.boundary_merge.max_angle_degrees < 90))
+      throw Error(ErrorKind::BadOption, "--merge-angle must be in [0, 90) degrees");
+  }
   parameters = {{"split", split}, {"check", check}, {"scaffold", "cuboid"}, {"smooth", o.smooth.steps},
                 {"smooth_quality", o.smooth.min_quality},
                 {"optimise", o.optimise.sweeps}, {"optimise_target", o.optimise.target}, {"distance_fit", o.distance_fit.passes}, {"features", o.features.enabled}, {"feature_capture", o.features.capture},
                 {"feature_cos", o.features.cos_sharp}, {"corner_cos", o.features.cos_corner},
                 {"cut_clamp", o.final_split.cut_clamp}, {"snap_factor", o.snap_factor},
-                {"split_tunnels", o.split_tunnels}, {"merge_interior", o.final_split.merge_interior}, {"extra_levels", o.extra_levels}, {"topology_raise", o.topology_raise},
+                {"split_tunnels", o.split_tunnels}, {"merge_interior", o.final_split.merge_interior}, {"merge_angle", o.boundary_merge.max_angle_degrees}, {"extra_levels", o.extra_levels}, {"topology_raise", o.topology_raise},
                 {"tolerance_rounding", args.value("--tolerance-rounding").value_or("linear")}};
   return o;
 }

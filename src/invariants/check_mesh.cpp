@@ -5,6 +5,7 @@
 #include <map>
 #include <string>
 
+#include "invariants/face_coverage.h"
 #include "invariants/mesh_invariants.h"
 #include "octree/surface_index.h"
 #include "octree/triangle_octree.h"
@@ -41,6 +42,15 @@ std::vector<std::array<uint32_t, 4>> interface_quads(const HexMesh& mesh, bool o
   if (open_boundary_is_exterior)
     for (const auto& [key, first] : faces)
       if (first.first >= 0 && mesh.region[first.first] != 0) out.push_back(first.second);
+  if (!mesh.hanging.empty()) {  // finer faces under a coarse face of another region (face_coverage.h)
+    const FaceTable table(mesh, FaceTable::Faces::RegionBoundaries);
+    for (const FaceCover& c : covered_faces(mesh, table))
+      for (int i = 0; i < c.count; ++i) {
+        const FaceTable::Entry& fine = table.entries()[c.fine[i]];
+        if (mesh.region[fine.hex()] != mesh.region[table.entries()[c.coarse].hex()])
+          out.push_back(FaceTable::cyclic(mesh, fine));
+      }
+  }
   return out;
 }
 

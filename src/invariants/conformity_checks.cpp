@@ -1,9 +1,9 @@
 #include "core/parallel.h"
 
 #include <algorithm>
-#include <iterator>
 #include <string>
 
+#include "invariants/face_coverage.h"
 #include "invariants/face_table.h"
 #include "invariants/mesh_invariants.h"
 #include "quality/hex_volume.h"
@@ -26,50 +26,11 @@ bool on_domain_boundary(const HexMesh& mesh, const FaceKey& face, const Box3& do
 InvariantReport check_conformity(const HexMesh& mesh, const Box3& domain) {
   InvariantReport r{"I-CONF", "faces are shared by two hexes, lie on the domain box, or are covered through hanging nodes", 0, 0, {}};
   const FaceTable faces(mesh);
-  // Hanging-node constraints as sorted (key, vertex) lists; a repeated key keeps its last node, as a map would.
-  using EdgeNode = std::pair<std::pair<uint32_t, uint32_t>, uint32_t>;
-  using FaceNode = std::pair<FaceKey, uint32_t>;
-  std::vector<EdgeNode> edge_node;
-  std::vector<FaceNode> face_node;
-  for (const HangingNode& h : mesh.hanging) {
-    if (h.kind == 2) edge_node.push_back({{std::min(h.masters[0], h.masters[1]), std::max(h.masters[0], h.masters[1])}, h.vertex});
-    if (h.kind == 4) {
-      FaceKey k{h.masters[0], h.masters[1], h.masters[2], h.masters[3]};
-      std::sort(k.begin(), k.end());
-      face_node.push_back({k, h.vertex});
-    }
-  }
-  auto by_key = [](const auto& a, const auto& b) { return a.first < b.first; };
-  std::stable_sort(edge_node.begin(), edge_node.end(), by_key);
-  std::stable_sort(face_node.begin(), face_node.end(), by_key);
-  auto lookup = [&](const auto& list, const auto& key, uint32_t& out) {
-    auto it = std::upper_bound(list.begin(), list.end(), key, [](const auto& k, const auto& x) { return k < x.first; });
-    if (it == list.begin() || std::prev(it)->first != key) return false;
-    out = std::prev(it)->second;
-    return true;
-  };
   std::vector<bool> covered(faces.entries().size(), false);  // by the first entry of a group
-  // A coarse face (a,b,c,d) with hanging centre m and edge nodes covers its 4 finer sub-faces.
-  faces.for_each_group([&](const FaceTable::Group& g) {
-    if (g.size() != 1) return;
-    uint32_t centre;
-    if (!lookup(face_node, faces.key(g), centre)) return;
-    const std::array<uint32_t, 4> cyc = FaceTable::cyclic(mesh, faces.entries()[g.begin]);
-    std::array<uint32_t, 4> subs;
-    for (int i = 0; i < 4; ++i) {
-      uint32_t e1, e0;
-      if (!lookup(edge_node, std::make_pair(std::min(cyc[i], cyc[(i + 1) % 4]), std::max(cyc[i], cyc[(i + 1) % 4])), e1) ||
-          !lookup(edge_node, std::make_pair(std::min(cyc[i], cyc[(i + 3) % 4]), std::max(cyc[i], cyc[(i + 3) % 4])), e0))
-        return;
-      FaceKey sub{cyc[i], e1, centre, e0};
-      std::sort(sub.begin(), sub.end());
-      const FaceTable::Group s = faces.find(sub);
-      if (s.size() != 1) return;
-      subs[i] = s.begin;
-    }
-    covered[g.begin] = true;
-    for (uint32_t s : subs) covered[s] = true;
-  });
+  for (const FaceCover& c : covered_faces(mesh, faces)) {
+    covered[c.coarse] = true;
+    for (int i = 0; i < c.count; ++i) covered[c.fine[i]] = true;
+  }
   faces.for_each_group([&](const FaceTable::Group& g) {
     ++r.checked;
     const FaceKey key = faces.key(g);

@@ -34,6 +34,13 @@ std::vector<char> region_boundary_vertices(const HexMesh& mesh, uint32_t max_id)
       if (first[v] == INT32_MIN) first[v] = mesh.region[e];
       else if (first[v] != mesh.region[e]) mixed[v] = 1;
     }
+  // A hanging node lies on its masters' coarse face or edge, so it may be a corner of a finer face between two
+  // regions under that coarse face (face_coverage.h) without touching the coarse hex: it inherits its masters'.
+  for (const HangingNode& h : mesh.hanging) {
+    if (h.vertex > max_id || h.kind > 4) continue;
+    for (int i = 0; i < h.kind; ++i)
+      if (h.masters[i] <= max_id && mixed[h.masters[i]]) mixed[h.vertex] = 1;
+  }
   return mixed;
 }
 

@@ -35,7 +35,9 @@ class FaceTable {
   // Which faces the table holds. RegionBoundaries: only faces whose 4 vertices all touch hexes of two or more
   // regions, a superset of the faces between two regions that keeps or drops each key with all its entries
   // (the test reads the face's vertices only), so groups whose hexes differ in region are exactly those of
-  // the full table; for the interface builders (a fraction of the memory). All when regions are absent.
+  // the full table; for the interface builders (a fraction of the memory). A hanging node counts as touching
+  // two regions when one of its masters does, so the finer faces under a coarse interface face are kept too
+  // (face_coverage.h). All when regions are absent.
   enum class Faces { All, RegionBoundaries };
   // Any ids (a mesh read by `hexref check` may name missing vertices); throws ResourceLimit beyond 2^32 faces.
   explicit FaceTable(const HexMesh& mesh, Faces which = Faces::All);

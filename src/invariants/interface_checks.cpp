@@ -2,6 +2,7 @@
 #include <numeric>
 #include <string>
 
+#include "invariants/face_coverage.h"
 #include "invariants/face_table.h"
 #include "invariants/mesh_invariants.h"
 
@@ -116,16 +117,28 @@ InvariantReport check_interfaces(const HexMesh& mesh, const std::vector<int>& pa
     // A face seen by two or more hexes joins its first and last hex; the quad keeps its first hex's order.
     // On a non-box domain the open boundary is interface too, so every face is needed there.
     const FaceTable faces(mesh, open_boundary_is_exterior ? FaceTable::Faces::All : FaceTable::Faces::RegionBoundaries);
+    auto add_quad = [&](int a, int b, const FaceTable::Entry& face) {
+      for (int obj = 0; obj < objects; ++obj) {
+        const int inner = obj + 1, outer = parent_region[obj];
+        if ((a == inner && b == outer) || (b == inner && a == outer)) quads[obj].push_back({FaceTable::cyclic(mesh, face)});
+      }
+    };
     faces.for_each_group([&](const FaceTable::Group& g) {
       if (g.size() < 2 && !open_boundary_is_exterior) return;
       const FaceTable::Entry& first = faces.entries()[g.begin];
       const int a = mesh.region[first.hex()], b = g.size() < 2 ? 0 : mesh.region[faces.entries()[g.end - 1].hex()];
       if (a == b) return;
-      for (int obj = 0; obj < objects; ++obj) {
-        const int inner = obj + 1, outer = parent_region[obj];
-        if ((a == inner && b == outer) || (b == inner && a == outer)) quads[obj].push_back({FaceTable::cyclic(mesh, first)});
-      }
+      add_quad(a, b, first);
     });
+    // A coarse face covered through hanging nodes (boundary merging) separates the coarse hex from each finer
+    // hex under it: the finer faces are the interface there, so the quad mesh stays conforming.
+    for (const FaceCover& c : covered_faces(mesh, faces)) {
+      const int coarse = mesh.region[faces.entries()[c.coarse].hex()];
+      for (int i = 0; i < c.count; ++i) {
+        const FaceTable::Entry& fine = faces.entries()[c.fine[i]];
+        if (mesh.region[fine.hex()] != coarse) add_quad(mesh.region[fine.hex()], coarse, fine);
+      }
+    }
   }
   topology.clear();
   for (int obj = 0; obj < objects; ++obj) {

@@ -21,7 +21,8 @@ InvariantReport check_hex_vertices(const HexMesh& mesh);          // I-HEX8: 8 d
 InvariantReport check_duplicate_vertices(const HexMesh& mesh);    // I-DUP: no two vertices at one position
 InvariantReport check_unreferenced_vertices(const HexMesh& mesh); // I-UNREF: every vertex used by a hex
 // I-CONF: every face is shared by two hexes with opposite orientation, lies on the domain box, or is a coarse
-// face covered exactly by the 4 faces of finer neighbours through declared hanging nodes.
+// face covered exactly by the 4 (2:1 balance) or 2 (boundary merging) faces of finer neighbours through declared
+// hanging nodes (invariants/face_coverage.h).
 InvariantReport check_conformity(const HexMesh& mesh, const Box3& domain);
 InvariantReport check_volume(const HexMesh& mesh, const Box3& domain, double relative_tolerance);  // I-VOL
 InvariantReport check_regions(const HexMesh& mesh, int objects);  // I-LAB: one region per hex, in range

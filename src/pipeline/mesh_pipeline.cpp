@@ -8,6 +8,7 @@
 
 #include "core/parallel.h"
 
+#include "invariants/face_coverage.h"
 #include "invariants/face_table.h"
 #include "core/cancel.h"
 #include "octree/surface_index.h"
@@ -46,6 +47,10 @@ SurfaceMesh interface_triangles(const HexMesh& mesh) {
       for (uint32_t i = g.begin + 1; i < g.end; ++i)
         if (mesh.region[faces.entries()[i].hex()] != first_region) slots.push_back(faces.entries()[i].slot);
     });
+    for (const FaceCover& c : covered_faces(mesh, faces))  // finer faces under a merged hex (S59)
+      for (int i = 0; i < c.count; ++i)
+        if (mesh.region[faces.entries()[c.fine[i]].hex()] != mesh.region[faces.entries()[c.coarse].hex()])
+          slots.push_back(faces.entries()[c.fine[i]].slot);
   }
   std::sort(slots.begin(), slots.end());
   std::vector<uint32_t> id(mesh.vertices.size(), UINT32_MAX);
@@ -210,10 +215,11 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
   }
 
   // S42-S57: features, then smoothing with the exact gate, on the final mesh; the invariants check its result.
+  std::vector<FeatureTag> tags;  // per vertex; empty when features and smoothing are off
   if (options.smooth.steps > 0 || options.features.enabled) {
     say("smoothing");
     const InterfaceSet iface = interface_quads(result.mesh, result.parent_region);
-    std::vector<FeatureTag> tags =
+    tags =
         detect_features(result.mesh, iface, surfaces, result.tolerance.rounded, options.features, result.features);
     std::vector<FeatureCurves> curves;
     if (options.features.enabled)
@@ -237,6 +243,16 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
                              result.distance_fit);
       clock.lap("distance_fit");
     }
+  }
+
+  // S59: boundary cell merging, after smoothing as in the paper (off unless --merge-angle).
+  if (options.boundary_merge.max_angle_degrees >= 0) {
+    say("boundary merging");
+    BoundaryMergeOptions merge = options.boundary_merge;
+    merge.min_quality = options.smooth.min_quality;
+    merge_boundary_cells(result.mesh, input.domain, surfaces, result.tolerance.rounded, tags, merge,
+                         result.boundary_merge);
+    clock.lap("boundary_merge");
   }
 
   say("invariants");

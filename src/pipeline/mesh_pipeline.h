@@ -11,6 +11,7 @@
 #include "core/hex_mesh.h"
 #include "core/invariant_report.h"
 #include "core/surface.h"
+#include "decimate/boundary_merge.h"
 #include "input/load_input.h"
 #include "features/feature_capture.h"
 #include "features/feature_detection.h"
@@ -42,6 +43,7 @@ struct MeshOptions {
   SmoothOptions smooth;      // S46-S57 (steps = 0: no smoothing)
   OptimiseOptions optimise;  // S57+: local optimisation of the worst hexes after smoothing (sweeps = 0: off)
   DistanceFitOptions distance_fit;  // then interface vertices beyond the tolerance pulled in (passes = 0: off)
+  BoundaryMergeOptions boundary_merge;  // S59, last (max_angle_degrees < 0: off); min_quality set from smooth
   CheckLevel check = CheckLevel::Cheap;
   uint64_t max_memory = 0;   // bytes; each attempt (also a raised one) is refused over it (resource_estimate.h); 0: none
 };
@@ -81,6 +83,7 @@ struct MeshResult {
   SmoothStats smoothing;
   OptimiseStats optimisation;
   DistanceFitStats distance_fit;
+  BoundaryMergeStats boundary_merge;
   JacobianSummary quality;  // of the output mesh (histogram included)
   std::vector<InvariantReport> invariants;
   std::vector<InterfaceTopology> interfaces;

@@ -129,6 +129,16 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
                             {"far_after", fit.far_after}, {"moves_full", fit.moves_full},
                             {"moves_partial", fit.moves_partial}, {"max_distance_before", fit.max_distance_before},
                             {"max_distance_after", fit.max_distance_after}};
+  const BoundaryMergeStats& bm = result.boundary_merge;
+  report["boundary_merge"] = {{"enabled", false}};
+  if (bm.enabled)
+    report["boundary_merge"] = {{"enabled", true}, {"candidates", bm.candidates}, {"merged", bm.merged},
+                              {"skipped_adjacent", bm.skipped_adjacent}, {"refused_feature", bm.refused_feature},
+                              {"refused_inverted", bm.refused_inverted}, {"refused_quality", bm.refused_quality},
+                              {"refused_distance", bm.refused_distance}, {"hanging_added", bm.hanging_added},
+                              {"max_angle_merged", bm.max_angle_merged}, {"volume_moved", bm.volume_moved},
+                              {"min_scaled_jacobian_before", bm.min_scaled_jacobian_before},
+                              {"min_scaled_jacobian_after", bm.min_scaled_jacobian_after}};
   nlohmann::json volumes = nlohmann::json::array();
   for (const auto& v : result.region_volumes)
     volumes.push_back({{"region", v.region}, {"mesh", v.mesh}, {"exact", v.exact},

@@ -1,0 +1,29 @@
+// Coarse faces covered by finer faces through declared hanging nodes (I-CONF's coverage rule, shared by the
+// interface builders so that an interface running under a coarse face is still seen).
+//
+// A face used by one hex is covered
+//   4:1 when a hanging face centre is declared on it and hanging midpoints on its 4 edges, and the 4 quads
+//       (corner, edge node, centre, edge node) are each a face of one hex (the 2:1-balanced octree, S32, S58);
+//   2:1 when hanging midpoints are declared on two opposite edges and the 2 quads they cut it into are each a
+//       face of one hex (boundary merging, S59: a merged 2x1x1 block beside unmerged neighbours).
+// Arithmetic: combinatorial (vertex ids and the declared constraints only).
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/hex_mesh.h"
+#include "invariants/face_table.h"
+
+namespace hexref {
+
+struct FaceCover {
+  uint32_t coarse = 0;               // entry index (FaceTable::entries) of the coarse face
+  std::array<uint32_t, 4> fine{};    // entry indices of the finer faces; the first `count` are used
+  int count = 0;                     // 4 or 2
+};
+
+// In ascending order of the coarse face's key (the table's group order).
+std::vector<FaceCover> covered_faces(const HexMesh& mesh, const FaceTable& faces);
+
+}  // namespace hexref

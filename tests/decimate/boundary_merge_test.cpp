@@ -1,0 +1,176 @@
+// S59 boundary merging (decimate/boundary_merge.h) on a grid of unit cubes whose central block is object 1: the
+// block's surface is the input, so the interface is exactly on it and every boundary face is coplanar with its
+// neighbours. Merged pairs become 2x1x1 hexes with 4 hanging nodes each, the mesh passes I-CONF (2:1 coverage),
+// I-HANG, I-IFACE, I-JAC and I-VOL, and the checks fail when a declared hanging node is removed.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "decimate/boundary_merge.h"
+#include "invariants/mesh_invariants.h"
+#include "octree/surface_index.h"
+#include "quality/jacobian.h"
+
+namespace hexref {
+namespace {
+
+constexpr int kN = 8;             // cubes per axis; the domain is [0, 8]^3
+constexpr int kLo = 2, kHi = 6;   // object 1: the block [2, 6]^3
+
+uint32_t grid_id(int i, int j, int k) { return static_cast<uint32_t>((k * (kN + 1) + j) * (kN + 1) + i); }
+
+HexMesh grid_mesh() {
+  HexMesh m;
+  for (int k = 0; k <= kN; ++k)
+    for (int j = 0; j <= kN; ++j)
+      for (int i = 0; i <= kN; ++i) m.vertices.push_back({double(i), double(j), double(k)});
+  for (int k = 0; k < kN; ++k)
+    for (int j = 0; j < kN; ++j)
+      for (int i = 0; i < kN; ++i) {
+        m.hexes.push_back({grid_id(i, j, k), grid_id(i + 1, j, k), grid_id(i + 1, j + 1, k), grid_id(i, j + 1, k),
+                           grid_id(i, j, k + 1), grid_id(i + 1, j, k + 1), grid_id(i + 1, j + 1, k + 1),
+                           grid_id(i, j + 1, k + 1)});
+        const bool inside = i >= kLo && i < kHi && j >= kLo && j < kHi && k >= kLo && k < kHi;
+        m.region.push_back(inside ? 1 : 0);
+        m.level.push_back(3);
+      }
+  return m;
+}
+
+// The block [2, 6]^3 as 12 outward triangles.
+SurfaceObject block_surface() {
+  SurfaceObject o;
+  o.file = "block";
+  for (int c = 0; c < 8; ++c)
+    o.mesh.vertices.push_back({double(c & 1 ? kHi : kLo), double(c & 2 ? kHi : kLo), double(c & 4 ? kHi : kLo)});
+  const std::array<std::array<uint32_t, 4>, 6> quads = {
+      {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}}};
+  for (const auto& q : quads) {
+    o.mesh.triangles.push_back({q[0], q[1], q[2]});
+    o.mesh.triangles.push_back({q[0], q[2], q[3]});
+  }
+  for (size_t t = 0; t < o.mesh.triangles.size(); ++t) o.source_triangle.push_back(static_cast<int64_t>(t));
+  for (size_t v = 0; v < o.mesh.vertices.size(); ++v) o.source_vertex.push_back(static_cast<int64_t>(v));
+  return o;
+}
+
+const Box3 kDomain{{0, 0, 0}, {kN, kN, kN}};
+
+struct Merged {
+  HexMesh before, after;
+  BoundaryMergeStats stats;
+};
+
+Merged merge(double angle, const std::vector<FeatureTag>& tags = {}) {
+  const std::vector<SurfaceObject> objects = {block_surface()};
+  const SurfaceIndex surfaces(objects, {0}, kDomain, 6);
+  Merged r;
+  r.before = grid_mesh();
+  r.after = r.before;
+  BoundaryMergeOptions options;
+  options.max_angle_degrees = angle;
+  merge_boundary_cells(r.after, kDomain, surfaces, 0.5, tags, options, r.stats);
+  return r;
+}
+
+void expect_valid(const HexMesh& m) {
+  EXPECT_TRUE(check_hex_vertices(m).ok());
+  EXPECT_TRUE(check_jacobians(m).ok());
+  EXPECT_TRUE(check_unreferenced_vertices(m).ok());
+  const InvariantReport conf = check_conformity(m, kDomain);
+  EXPECT_TRUE(conf.ok()) << (conf.examples.empty() ? std::string() : conf.examples.front().detail);
+  EXPECT_TRUE(check_volume(m, kDomain, 1e-12).ok());
+  EXPECT_TRUE(check_hanging_nodes(m, 1e-12).ok());
+  std::vector<InterfaceTopology> topology;
+  const InvariantReport iface = check_interfaces(m, {0}, {2}, topology);
+  EXPECT_TRUE(iface.ok()) << (iface.examples.empty() ? std::string() : iface.examples.front().detail);
+}
+
+TEST(BoundaryMerge, CoplanarBoundaryPairsBecomeOneHexWithFourHangingNodes) {
+  const Merged r = merge(0);
+  EXPECT_TRUE(r.stats.enabled);
+  EXPECT_GT(r.stats.merged, 0);
+  EXPECT_EQ(r.after.hexes.size(), r.before.hexes.size() - static_cast<size_t>(r.stats.merged));
+  EXPECT_EQ(r.after.hanging.size(), static_cast<size_t>(4 * r.stats.merged));
+  EXPECT_EQ(r.stats.hanging_added, 4 * r.stats.merged);
+  EXPECT_EQ(r.stats.refused_inverted + r.stats.refused_quality + r.stats.refused_distance, 0);
+  EXPECT_DOUBLE_EQ(r.stats.volume_moved, 0);  // unit cubes merge into exact 2x1x1 boxes
+  // The region volumes are unchanged: 64 unit cubes of object 1.
+  double object_volume = 0;
+  int64_t two_by_one = 0;
+  for (size_t e = 0; e < r.after.hexes.size(); ++e) {
+    const HexPoints x = hex_points(r.after, e);
+    Vec3 lo = x[0], hi = x[0];
+    for (const Vec3& p : x)
+      for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
+    const Vec3 s = hi - lo;
+    if (r.after.region[e] == 1) object_volume += s.x * s.y * s.z;
+    two_by_one += s.x * s.y * s.z == 2;
+  }
+  EXPECT_DOUBLE_EQ(object_volume, 64);
+  EXPECT_EQ(two_by_one, r.stats.merged);
+  EXPECT_DOUBLE_EQ(r.stats.min_scaled_jacobian_after, 1);
+  expect_valid(r.after);
+}
+
+TEST(BoundaryMerge, MergedHexesShareNoVertex) {
+  const Merged r = merge(0);
+  std::vector<int> uses(r.after.vertices.size(), 0);
+  for (const Hex& h : r.after.hexes) {
+    std::vector<double> extent(3);
+    Vec3 lo = r.after.vertices[h[0]], hi = lo;
+    for (uint32_t v : h)
+      for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], r.after.vertices[v][a]), hi[a] = std::max(hi[a], r.after.vertices[v][a]);
+    const Vec3 s = hi - lo;
+    if (s.x * s.y * s.z == 2)
+      for (uint32_t v : h) ++uses[v];
+  }
+  EXPECT_LE(*std::max_element(uses.begin(), uses.end()), 1);
+}
+
+TEST(BoundaryMerge, ConformityAndInterfaceFailWithoutTheDeclaredHangingNodes) {
+  Merged r = merge(0);
+  ASSERT_GT(r.stats.merged, 0);
+  // The first merge's node on the interface edge: drop its constraint.
+  HexMesh m = r.after;
+  m.hanging.erase(m.hanging.begin());
+  EXPECT_FALSE(check_conformity(m, kDomain).ok());
+  m.hanging.clear();
+  std::vector<InterfaceTopology> topology;
+  EXPECT_FALSE(check_interfaces(m, {0}, {2}, topology).ok());  // the interface has holes under merged faces
+}
+
+TEST(BoundaryMerge, FeatureVerticesAreNotMoved) {
+  const HexMesh grid = grid_mesh();
+  const Merged r = merge(0, std::vector<FeatureTag>(grid.vertices.size(), FeatureTag::Edge));
+  EXPECT_EQ(r.stats.merged, 0);
+  EXPECT_GT(r.stats.refused_feature, 0);
+  EXPECT_EQ(r.after.hexes, r.before.hexes);
+}
+
+TEST(BoundaryMerge, OffLeavesTheMeshAlone) {
+  const Merged r = merge(-1);
+  EXPECT_FALSE(r.stats.enabled);
+  EXPECT_EQ(r.after.hexes, r.before.hexes);
+  EXPECT_TRUE(r.after.hanging.empty());
+}
+
+TEST(BoundaryMerge, AnInterfaceNodeThatWouldLeaveTheToleranceRefusesTheMerge) {
+  // Bend the block's +x face outwards at one interface node: its pair's midpoint lies off the surface, beyond a
+  // tolerance smaller than the bump.
+  const std::vector<SurfaceObject> objects = {block_surface()};
+  const SurfaceIndex surfaces(objects, {0}, kDomain, 6);
+  HexMesh m = grid_mesh();
+  for (Vec3& p : m.vertices)
+    if (p.x == kHi && p.y > kLo && p.y < kHi && p.z > kLo && p.z < kHi) p.x += 0.2 * (int(p.y + p.z) % 2);
+  BoundaryMergeOptions options;
+  options.max_angle_degrees = 45;
+  options.min_quality = 0;
+  BoundaryMergeStats stats;
+  merge_boundary_cells(m, kDomain, surfaces, 0.05, {}, options, stats);
+  EXPECT_GT(stats.refused_distance, 0);
+  expect_valid(m);
+}
+
+}  // namespace
+}  // namespace hexref
