@@ -36,6 +36,22 @@ RC_GTEST_PROP(MeshProperties, ValidInputGivesAMeshWithEveryInvariant, ()) {
   RC_ASSERT(m.result.inverted == 0);
 }
 
+// S59: boundary merging after smoothing keeps every invariant (2:1 faces, hanging nodes at their midpoints, the
+// interface topology) and never lowers the minimum scaled Jacobian (its gate, by construction).
+RC_GTEST_PROP(MeshProperties, BoundaryMergingKeepsEveryInvariantAndTheMinimumScaledJacobian, ()) {
+  const Scene scene = *gen_valid();
+  const double angle = *rc::gen::element(0.0, 10.0, 30.0);
+  const Meshed m = mesh_scene(scene, CheckLevel::Full, nullptr, -1, angle);
+  const BoundaryMergeStats& bm = m.result.boundary_merge;
+  RC_TAG(bm.merged > 0);
+  RC_ASSERT(failed_invariants(m.result) == std::string());
+  RC_ASSERT(m.result.inverted == 0);
+  RC_ASSERT(bm.enabled);
+  RC_ASSERT(bm.min_scaled_jacobian_after >= bm.min_scaled_jacobian_before);
+  RC_ASSERT(bm.max_angle_merged <= angle);
+  RC_ASSERT(bm.hanging_added == 4 * bm.merged);
+}
+
 RC_GTEST_PROP(MeshProperties, InvalidInputIsRefusedWithTheNamedKindOrRepaired, ()) {
   const BadScene bad = *gen_invalid();
   const auto kinds = expected_kinds(bad.defect);

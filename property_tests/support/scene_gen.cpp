@@ -254,7 +254,7 @@ int effective_levels(const Scene& scene, double L) {
   return levels;
 }
 
-Meshed mesh_scene(const Scene& scene, CheckLevel check, const Box3* domain, int smooth_steps) {
+Meshed mesh_scene(const Scene& scene, CheckLevel check, const Box3* domain, int smooth_steps, double merge_angle) {
   Meshed m;
   m.input = prepare_objects(files_of(scene));
   const PipelineInput pin = make_pipeline_input(m.input, domain ? *domain : default_domain(m.input));
@@ -268,6 +268,7 @@ Meshed mesh_scene(const Scene& scene, CheckLevel check, const Box3* domain, int 
   o.levels = effective_levels(scene, pin.domain.longest_side());
   o.split = scene.split;
   o.check = check;
+  o.boundary_merge.max_angle_degrees = merge_angle;
   m.result = run_mesh_pipeline(pin, o, {});
   return m;
 }

@@ -61,7 +61,9 @@ struct Meshed {
   MeshResult result;
 };
 // smooth_steps < 0: the pipeline's default; 0: no smoothing, feature capture or local optimisation.
-Meshed mesh_scene(const Scene& scene, CheckLevel check, const Box3* domain = nullptr, int smooth_steps = -1);
+// merge_angle >= 0: S59 boundary merging on (--merge-angle).
+Meshed mesh_scene(const Scene& scene, CheckLevel check, const Box3* domain = nullptr, int smooth_steps = -1,
+                  double merge_angle = -1);
 Box3 default_domain(const LoadedInput& input);
 // A cube on the 2^-4 grid with a power-of-two side containing the default domain: its cells are dyadic.
 Box3 dyadic_domain(const LoadedInput& input);

@@ -247,7 +247,7 @@ TEST_F(CliBadOption, EachBadOptionIsRefusedBeforeAnyWork) {
       {{"--tolerance", "0.1", "--levels", "3"}, "--tolerance"},
       {{"--split", "foo"}, "--split"},
       {{"--smooth", "-1"}, "--smooth"},
-      {{"--merge-angle", "10"}, "--merge-angle"},
+      {{"--merge-angle", "95"}, "--merge-angle"},
       {{"--check", "most"}, "--check"},
       {{"--threads", "0"}, "--threads"},
       {{"--msh-version", "3"}, "--msh-version"},
