@@ -175,18 +175,25 @@ void merge_boundary_cells(HexMesh& mesh, const Box3& domain, const SurfaceIndex&
     if (scaled_jacobian(x) < bound(before)) return ++quality, false;
     return true;
   };
-  std::vector<char> locked(mesh.vertices.size(), 0), removed(mesh.hexes.size(), 0);
+  // made_hanging: F's nodes of the merges so far; in_merge: every vertex of their pairs; merged: their hexes.
+  std::vector<char> made_hanging(mesh.vertices.size(), 0), in_merge(mesh.vertices.size(), 0);
+  std::vector<char> merged_hex(mesh.hexes.size(), 0), removed(mesh.hexes.size(), 0);
   std::vector<uint32_t> touched;
   std::vector<double> touched_before;
   for (const Candidate& c : candidates) {
     check_cancelled();
     const Hex ha = mesh.hexes[c.a], hb = mesh.hexes[c.b];
-    if (std::any_of(ha.begin(), ha.end(), [&](uint32_t v) { return locked[v]; }) ||
-        std::any_of(hb.begin(), hb.end(), [&](uint32_t v) { return locked[v]; })) {
+    const auto f = face_ids(ha, c.face_a);
+    // One level of constraints: no hex holding a node made hanging is merged again (so a merged hex never has a
+    // hanging corner and no node gets a second master edge), and no node of an earlier merge moves (so its
+    // constraints keep holding and its hexes keep their shape).
+    if (merged_hex[c.a] || merged_hex[c.b] ||
+        std::any_of(ha.begin(), ha.end(), [&](uint32_t v) { return made_hanging[v]; }) ||
+        std::any_of(hb.begin(), hb.end(), [&](uint32_t v) { return made_hanging[v]; }) ||
+        std::any_of(f.begin(), f.end(), [&](uint32_t v) { return in_merge[v]; })) {
       ++stats.skipped_adjacent;
       continue;
     }
-    const auto f = face_ids(ha, c.face_a);
     if (!tags.empty() && std::any_of(f.begin(), f.end(), [&](uint32_t v) { return tags[v] != FeatureTag::Smooth; })) {
       ++stats.refused_feature;
       continue;
@@ -235,9 +242,10 @@ void merge_boundary_cells(HexMesh& mesh, const Box3& domain, const SurfaceIndex&
     stats.volume_moved += std::abs(hex_volume(mesh.vertices, merged) - parts_volume);
     stats.max_angle_merged = std::max(stats.max_angle_merged, c.angle);
     mesh.hexes[c.a] = merged;
-    removed[c.b] = 1;
-    for (uint32_t v : ha) locked[v] = 1;
-    for (uint32_t v : hb) locked[v] = 1;
+    merged_hex[c.a] = merged_hex[c.b] = removed[c.b] = 1;
+    for (uint32_t v : ha) in_merge[v] = 1;
+    for (uint32_t v : hb) in_merge[v] = 1;
+    for (uint32_t v : f) made_hanging[v] = 1;
     for (int k = 0; k < 4; ++k) mesh.hanging.push_back({node[k], 2, {masters[k][0], masters[k][1], 0, 0}});
     stats.hanging_added += 4;
     ++stats.merged;

@@ -13,9 +13,12 @@
 //     minimum scaled Jacobian and never inverts a hex;
 //   - every moved node on an interface stays within the tolerance of the surfaces (exact comparison);
 //   - no moved node is a feature vertex (a crease stays where capture and smoothing put it).
-// Merged pairs share no vertex with each other (a merged hex's neighbours are all unmerged), so every hanging
-// node has one master edge and every covered face exactly two finer faces. Hexes with a vertex on the box, a
-// hanging node or a master of one (the adaptive 2:1 constraints) are not merged.
+// One level of constraints: a pair is skipped when one of its hexes holds a node an earlier merge made hanging,
+// or when its face F holds a vertex of an earlier merged pair. Then the hexes across a merged hex's long faces
+// (they hold its hanging nodes) are never merged, so every covered face has exactly two finer faces; every
+// hanging node has one master edge whose ends are never hanging and never move. Merged hexes may share an end
+// face, an end-face edge or a corner. Hexes with a vertex on the box, a hanging node or a master of one (the
+// adaptive 2:1 constraints) are not merged.
 // Greedy and single pass, in ascending (angle, smaller hex id, larger hex id) order: deterministic.
 //
 // Arithmetic: exact orient3d for positivity, exact distance comparison for the tolerance; normals, angles,
@@ -40,7 +43,7 @@ struct BoundaryMergeStats {
   bool enabled = false;
   int64_t candidates = 0;          // pairs meeting the combinatorial rule and the angle
   int64_t merged = 0;
-  int64_t skipped_adjacent = 0;    // sharing a vertex with an earlier merge
+  int64_t skipped_adjacent = 0;    // holding a node an earlier merge made hanging, or F touching an earlier pair
   int64_t refused_feature = 0, refused_inverted = 0, refused_quality = 0, refused_distance = 0;
   int64_t hanging_added = 0;
   double max_angle_merged = 0;     // degrees

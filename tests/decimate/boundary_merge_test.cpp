@@ -5,10 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "decimate/boundary_merge.h"
 #include "invariants/mesh_invariants.h"
 #include "octree/surface_index.h"
+#include "quality/hex_volume.h"
 #include "quality/jacobian.h"
 
 namespace hexref {
@@ -113,19 +115,29 @@ TEST(BoundaryMerge, CoplanarBoundaryPairsBecomeOneHexWithFourHangingNodes) {
   expect_valid(r.after);
 }
 
-TEST(BoundaryMerge, MergedHexesShareNoVertex) {
+// One level of constraints: no merged hex has a hanging corner, no node hangs twice, no master hangs.
+TEST(BoundaryMerge, ConstraintsStayOneLevelDeep) {
   const Merged r = merge(0);
-  std::vector<int> uses(r.after.vertices.size(), 0);
-  for (const Hex& h : r.after.hexes) {
-    std::vector<double> extent(3);
-    Vec3 lo = r.after.vertices[h[0]], hi = lo;
-    for (uint32_t v : h)
-      for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], r.after.vertices[v][a]), hi[a] = std::max(hi[a], r.after.vertices[v][a]);
-    const Vec3 s = hi - lo;
-    if (s.x * s.y * s.z == 2)
-      for (uint32_t v : h) ++uses[v];
+  ASSERT_GT(r.stats.merged, 0);
+  std::vector<char> hanging(r.after.vertices.size(), 0);
+  for (const HangingNode& h : r.after.hanging) {
+    EXPECT_FALSE(hanging[h.vertex]) << "node " << h.vertex << " hangs twice";
+    hanging[h.vertex] = 1;
   }
-  EXPECT_LE(*std::max_element(uses.begin(), uses.end()), 1);
+  for (const HangingNode& h : r.after.hanging)
+    for (int k = 0; k < h.kind; ++k) EXPECT_FALSE(hanging[h.masters[k]]) << "master " << h.masters[k] << " hangs";
+  int64_t merged_hexes = 0, adjacent_merged = 0;
+  std::vector<int> merged_uses(r.after.vertices.size(), 0);
+  for (size_t e = 0; e < r.after.hexes.size(); ++e) {
+    if (std::abs(hex_volume(r.after.vertices, r.after.hexes[e]) - 2) > 1e-9) continue;
+    ++merged_hexes;
+    for (uint32_t v : r.after.hexes[e]) {
+      EXPECT_FALSE(hanging[v]) << "merged hex " << e << " has the hanging corner " << v;
+      adjacent_merged += merged_uses[v]++ == 1;
+    }
+  }
+  EXPECT_EQ(merged_hexes, r.stats.merged);
+  EXPECT_GT(adjacent_merged, 0);  // merged hexes may touch (end faces, edges, corners)
 }
 
 TEST(BoundaryMerge, ConformityAndInterfaceFailWithoutTheDeclaredHangingNodes) {
