@@ -209,6 +209,9 @@ void merge_boundary_cells(HexMesh& mesh, const Box3& domain, const SurfaceIndex&
       target[k] = 0.5 * (mesh.vertices[masters[k][0]] + mesh.vertices[masters[k][1]]);
       ++k;
     }
+    Hex sorted = merged;  // 8 distinct corners (two hexes sharing a face share nothing else in a valid mesh)
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) continue;
     std::array<uint32_t, 4> node;  // F's vertices in the order of `masters`
     for (int i = 0, k = 0; i < 8; ++i)
       if (contains(f, ha[i])) node[k++] = ha[i];
