@@ -1,5 +1,6 @@
 #include "pipeline/mesh_pipeline.h"
 
+#include "features/crease_distance.h"
 #include "features/feature_capture.h"
 
 #include <algorithm>
@@ -210,12 +211,12 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
   }
 
   // S42-S57: features, then smoothing with the exact gate, on the final mesh; the invariants check its result.
+  std::vector<FeatureCurves> curves;  // per object, the input's creases (also measured below)
   if (options.smooth.steps > 0 || options.features.enabled) {
     say("smoothing");
     const InterfaceSet iface = interface_quads(result.mesh, result.parent_region);
     std::vector<FeatureTag> tags =
         detect_features(result.mesh, iface, surfaces, result.tolerance.rounded, options.features, result.features);
-    std::vector<FeatureCurves> curves;
     if (options.features.enabled)
       for (const SurfaceObject& o : input.objects)
         curves.emplace_back(o.mesh, options.features.cos_sharp, 2 * result.tolerance.rounded);
@@ -264,6 +265,11 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
   result.max_condition = q.max_condition;
   measure_volumes(input, result);
   measure_accuracy(input, surfaces, result);
+  if (curves.empty())
+    for (const SurfaceObject& o : input.objects)
+      curves.emplace_back(o.mesh, options.features.cos_sharp, 2 * result.tolerance.rounded);
+  result.crease_distance = measure_crease_distance(curves, m, interface_quads(m, result.parent_region),
+                                                   result.tolerance.rounded);
   clock.lap("measurements");
   return result;
 }

@@ -12,6 +12,7 @@
 #include "core/invariant_report.h"
 #include "core/surface.h"
 #include "input/load_input.h"
+#include "features/crease_distance.h"
 #include "features/feature_capture.h"
 #include "features/feature_detection.h"
 #include "invariants/mesh_invariants.h"
@@ -87,6 +88,7 @@ struct MeshResult {
   std::vector<RegionVolume> region_volumes;
   double max_distance_mesh_to_surface = 0;
   double max_distance_surface_to_mesh = 0;
+  CreaseDistance crease_distance;  // the input's creases to the interface edges (features/crease_distance.h)
   int64_t inverted = 0;
   double min_scaled_jacobian = 0;
   double mean_scaled_jacobian = 0;

@@ -6,6 +6,14 @@ namespace hexref {
 
 namespace {
 nlohmann::json vec(const Vec3& p) { return {p.x, p.y, p.z}; }
+
+// The input's creases to the mesh's interface edges (features/crease_distance.h); *_tau: in units of tau_r.
+nlohmann::json crease_distance_json(const MeshResult& result) {
+  const CreaseDistance& d = result.crease_distance;
+  const double tau = result.tolerance.rounded;
+  return {{"samples", d.samples}, {"mean", d.mean}, {"max", d.max}, {"mean_tau", tau > 0 ? d.mean / tau : 0.0},
+          {"max_tau", tau > 0 ? d.max / tau : 0.0}, {"over_tau", d.over_tau}};
+}
 }  // namespace
 
 nlohmann::json objects_json(const LoadedInput& input, const std::vector<std::string>& read_notes) {
@@ -103,7 +111,8 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
                         {"creases", result.capture.creases},
                         {"creases_captured", result.capture.creases_captured},
                         {"crease_vertices_moved", result.capture.vertices_moved},
-                        {"crease_moves_refused", result.capture.moves_refused}};
+                        {"crease_moves_refused", result.capture.moves_refused},
+                        {"crease_distance", crease_distance_json(result)}};
   const SmoothStats& sm = result.smoothing;
   report["smoothing"] = {{"steps_requested", sm.steps_requested},
                          {"steps_performed", sm.steps_performed},

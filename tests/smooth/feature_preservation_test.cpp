@@ -9,6 +9,7 @@
 
 #include "examples/generators.h"
 #include "exact/point_triangle_distance.h"
+#include "features/crease_distance.h"
 #include "features/feature_curves.h"
 #include "features/interface_quads.h"
 #include "input/domain.h"
@@ -28,41 +29,6 @@ PipelineInput input_of(const std::string& name, const SurfaceMesh& s) {
   return make_pipeline_input(loaded, Box3{c - Vec3{h, h, h}, c + Vec3{h, h, h}});
 }
 
-struct CreaseDistance {
-  double max = 0, mean = 0;
-  int64_t samples = 0;
-};
-
-// Distance from points along the input's sharp edges to the nearest interface edge of the mesh.
-CreaseDistance crease_distance(const PipelineInput& in, const MeshResult& r, double cos_sharp) {
-  const InterfaceSet iface = interface_quads(r.mesh, r.parent_region);
-  std::vector<FeatureSegment> mesh_edges;
-  for (const InterfaceQuad& q : iface.quads)
-    for (int i = 0; i < 4; ++i)
-      if (q.v[i] < q.v[(i + 1) % 4])  // each interior edge once (closed interface: both orders occur)
-        mesh_edges.push_back({r.mesh.vertices[q.v[i]], r.mesh.vertices[q.v[(i + 1) % 4]]});
-  const double tau = r.tolerance.rounded;
-  CreaseDistance d;
-  double sum = 0;
-  for (const SurfaceObject& o : in.objects) {
-    const FeatureCurves curves(o.mesh, cos_sharp, 0);
-    for (const FeatureSegment& s : curves.segments()) {
-      const int steps = std::max(1, static_cast<int>(std::ceil(norm(s.b - s.a) / (0.25 * tau))));
-      for (int k = 0; k <= steps; ++k) {
-        const Vec3 p = s.a + (double(k) / steps) * (s.b - s.a);
-        double best = INFINITY;
-        for (const FeatureSegment& e : mesh_edges)
-          best = std::min(best, norm(exact::closest_point_on_segment(p, e.a, e.b) - p));
-        d.max = std::max(d.max, best);
-        sum += best;
-        ++d.samples;
-      }
-    }
-  }
-  d.mean = d.samples ? sum / d.samples : 0;
-  return d;
-}
-
 // max_over_tau: the bound on the largest distance, in units of tau_r (1: the acceptance bound).
 void expect_creases_kept(const std::string& name, const SurfaceMesh& surface, int levels, double max_over_tau = 1) {
   const PipelineInput in = input_of(name, surface);
@@ -70,11 +36,11 @@ void expect_creases_kept(const std::string& name, const SurfaceMesh& surface, in
   with.levels = levels;
   const MeshResult r = run_mesh_pipeline(in, with, {});
   ASSERT_TRUE(r.ok());
-  const CreaseDistance kept = crease_distance(in, r, with.features.cos_sharp);
+  const CreaseDistance kept = r.crease_distance;  // features/crease_distance.h
   MeshOptions without = with;
   without.features.enabled = false;
   const MeshResult plain = run_mesh_pipeline(in, without, {});
-  const CreaseDistance rounded = crease_distance(in, plain, with.features.cos_sharp);
+  const CreaseDistance rounded = plain.crease_distance;
   const double tau = r.tolerance.rounded;
   std::printf("%s level %d: %lld crease samples; distance to the interface edges / tau_r: with features max %.3f "
               "mean %.3f, without max %.3f mean %.3f\n",
@@ -97,6 +63,34 @@ TEST(FeaturePreservation, FandiskCreasesLieOnInterfaceEdges) {
   // refused by the exact gate (moving a chamfer onto a concave or shallow crease would invert a hex), so the
   // acceptance bound (tau_r) is NOT met here; this test holds the measured state so that it cannot get worse.
   expect_creases_kept("fandisk", read_surface((dir / "fandisk.obj").string(), notes), 6, 2.2);
+}
+
+// The grid search of the crease measurement returns the brute-force nearest interface edge, near the interface
+// and far from it (where the ring search has to widen).
+TEST(CreaseDistance, GridSearchEqualsBruteForce) {
+  const PipelineInput in = input_of("sharp-box", examples::example("sharp-box"));
+  MeshOptions o;
+  o.levels = 4;
+  const MeshResult r = run_mesh_pipeline(in, o, {});
+  ASSERT_TRUE(r.ok());
+  const InterfaceSet iface = interface_quads(r.mesh, r.parent_region);
+  const double tau = r.tolerance.rounded;
+  const InterfaceEdgeDistance grid(r.mesh, iface, tau);
+  std::vector<FeatureCurves> curves;
+  for (const SurfaceObject& obj : in.objects) curves.emplace_back(obj.mesh, o.features.cos_sharp, 0);
+  std::vector<Vec3> points = crease_samples(curves, 0.25 * tau);
+  ASSERT_GT(points.size(), 100u);
+  points.push_back(in.domain.lo);
+  points.push_back(0.5 * (in.domain.lo + in.domain.hi));
+  for (const Vec3& p : points) {
+    double brute = INFINITY;
+    for (const InterfaceQuad& q : iface.quads)
+      for (int i = 0; i < 4; ++i)
+        brute = std::min(brute, norm(exact::closest_point_on_segment(p, r.mesh.vertices[q.v[i]],
+                                                                     r.mesh.vertices[q.v[(i + 1) % 4]]) - p));
+    ASSERT_NEAR(grid(p), brute, 1e-9 * tau);
+  }
+  EXPECT_EQ(r.crease_distance.samples, static_cast<int64_t>(points.size()) - 2);
 }
 
 TEST(FeatureCurves, ABoxHasTwelveCreasesAndEightCorners) {
