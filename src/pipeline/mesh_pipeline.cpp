@@ -238,6 +238,13 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
                              result.distance_fit);
       clock.lap("distance_fit");
     }
+    if (options.crease_fit.passes > 0 && options.features.enabled && options.smooth.project) {
+      say("crease fit");
+      CreaseFitOptions fit = options.crease_fit;
+      fit.min_quality = options.smooth.min_quality;
+      fit_creases(result.mesh, input.domain, iface, curves, surfaces, result.tolerance.rounded, fit, result.crease_fit);
+      clock.lap("crease_fit");
+    }
   }
 
   say("invariants");

@@ -18,6 +18,7 @@
 #include "invariants/mesh_invariants.h"
 #include "quality/jacobian.h"
 #include "smooth/centroid_smoothing.h"
+#include "smooth/crease_fit.h"
 #include "smooth/distance_fit.h"
 #include "smooth/quality_optimisation.h"
 #include "subdivide/cell_tree.h"
@@ -43,6 +44,7 @@ struct MeshOptions {
   SmoothOptions smooth;      // S46-S57 (steps = 0: no smoothing)
   OptimiseOptions optimise;  // S57+: local optimisation of the worst hexes after smoothing (sweeps = 0: off)
   DistanceFitOptions distance_fit;  // then interface vertices beyond the tolerance pulled in (passes = 0: off)
+  CreaseFitOptions crease_fit;      // then interface vertices pulled onto the input's creases (passes = 0: off)
   CheckLevel check = CheckLevel::Cheap;
   uint64_t max_memory = 0;   // bytes; each attempt (also a raised one) is refused over it (resource_estimate.h); 0: none
 };
@@ -82,6 +84,7 @@ struct MeshResult {
   SmoothStats smoothing;
   OptimiseStats optimisation;
   DistanceFitStats distance_fit;
+  CreaseFitStats crease_fit;
   JacobianSummary quality;  // of the output mesh (histogram included)
   std::vector<InvariantReport> invariants;
   std::vector<InterfaceTopology> interfaces;

@@ -138,6 +138,10 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
                             {"far_after", fit.far_after}, {"moves_full", fit.moves_full},
                             {"moves_partial", fit.moves_partial}, {"max_distance_before", fit.max_distance_before},
                             {"max_distance_after", fit.max_distance_after}};
+  const CreaseFitStats& crease = result.crease_fit;
+  report["crease_fit"] = {{"passes_performed", crease.passes_performed}, {"samples", crease.samples},
+                          {"far_before", crease.far_before}, {"far_after", crease.far_after},
+                          {"moves_full", crease.moves_full}, {"moves_partial", crease.moves_partial}};
   nlohmann::json volumes = nlohmann::json::array();
   for (const auto& v : result.region_volumes)
     volumes.push_back({{"region", v.region}, {"mesh", v.mesh}, {"exact", v.exact},

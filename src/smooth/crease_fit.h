@@ -1,0 +1,50 @@
+// Crease fit: the last position stage brings the mesh's interface edges onto the input's creases (issue 4,
+// beyond the paper; spec/smoothing.md, "crease fit").
+//
+// The cut-cell interface chamfers a crease, and feature capture (features/feature_capture.h) moves whole chains,
+// which the exact gate mostly refuses where the hexes beside the crease are thin (fandisk: 16 of 770 chain
+// vertices moved). Here the measure of features/crease_distance.h drives single-vertex moves: for every crease
+// sample (points every tau_r / 4 along the sharp input edges, feature corners included) farther than goal * tau_r
+// from every interface edge, the nearest movable interface vertices of the sample's object (up to kCandidates,
+// within 3 tau_r, nearest first, ties by id) are tried in turn; one goes the largest fraction t in {1, 1/2, ...,
+// 1/32} of the way to a target (tried in order: a feature corner itself when the sample is one; otherwise the
+// vertex's nearest point of the creases, then the sample) such that
+//   - the sample gets strictly closer to the interface edges at the vertex,
+//   - the vertex stays within max(tau_r, its distance before) of its surface (the accuracy bound keeps holding),
+//   - every hex around the vertex keeps all 8 corner determinants positive (exact orient3d on the new doubles)
+//     and a scaled Jacobian of at least min(its value before, max(min_quality, the mesh's minimum before the
+//     fit)), or, when no move passes that, at least min(its value before, the mesh's minimum before the fit).
+// So no hex inverts and the mesh's minimum scaled Jacobian does not decrease. A vertex moves at most once a pass;
+// `passes` passes (moves accumulate fractions). Box vertices, hanging nodes and their masters stay.
+//
+// Arithmetic: positions, distances and the quality bound in floating point; the positivity gate exact.
+// Deterministic: sequential over the samples in order (objects, then the canonical segment order), independent of
+// the thread count.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/hex_mesh.h"
+#include "features/feature_curves.h"
+#include "features/interface_quads.h"
+#include "octree/surface_index.h"
+
+namespace hexref {
+
+struct CreaseFitOptions {
+  int passes = 8;            // 0: off
+  double goal = 0.5;         // samples farther than goal * tau_r from the interface edges are worked on
+  double min_quality = 0.3;  // the smoothing's quality floor (0: positivity only)
+};
+
+struct CreaseFitStats {
+  int passes_performed = 0;
+  int64_t samples = 0;
+  int64_t far_before = 0, far_after = 0;  // samples farther than goal * tau_r, before and after
+  int64_t moves_full = 0, moves_partial = 0;
+};
+
+void fit_creases(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface, const std::vector<FeatureCurves>& curves,
+                 const SurfaceIndex& surfaces, double tau, const CreaseFitOptions& options, CreaseFitStats& stats);
+
+}  // namespace hexref
