@@ -39,7 +39,7 @@ const std::vector<OptionSpec> kMeshOptions = with_level_set_options({
     {"--optimise", true, "sweeps of local optimisation of the hexes below --optimise-target after smoothing, exact gate (default 4; 0: none)"},
     {"--optimise-target", true, "scaled Jacobian below which hexes are optimised (default 0.5)"},
     {"--distance-fit", true, "passes pulling interface vertices farther than the tolerance towards their surface, exact gate (default 4; 0: none)"},
-    {"--crease-fit", true, "passes pulling interface vertices onto the input's creases where these are far from the interface edges, exact gate (default 8; 0: none)"},
+    {"--crease-fit", true, "rounds pulling interface vertices onto the input's creases where these are far from the interface edges, then optimising, exact gate (default 8; 0: none)"},
     {"--features", false, "feature detection and crease rules (default)"},
     {"--no-feature-capture", false, "keep the per-vertex tags; do not put interface edge chains on the input's creases"},
     {"--no-features", false, "no feature detection: every interface vertex uses the surface rule"},
@@ -161,8 +161,8 @@ MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
   o.distance_fit.passes = args.integer("--distance-fit", 4);
   if (o.distance_fit.passes < 0 || o.distance_fit.passes > 100)
     throw Error(ErrorKind::BadOption, "--distance-fit must be in [0, 100]");
-  o.crease_fit.passes = args.integer("--crease-fit", 8);
-  if (o.crease_fit.passes < 0 || o.crease_fit.passes > 100)
+  o.crease_fit.rounds = args.integer("--crease-fit", 8);
+  if (o.crease_fit.rounds < 0 || o.crease_fit.rounds > 100)
     throw Error(ErrorKind::BadOption, "--crease-fit must be in [0, 100]");
   if (args.has("--features") && args.has("--no-features"))
     throw Error(ErrorKind::BadOption, "give --features or --no-features, not both");
@@ -179,7 +179,7 @@ MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
   if (args.has("--merge-angle")) throw Error(ErrorKind::BadOption, "--merge-angle: boundary cell merging (S59) is not built");
   parameters = {{"split", split}, {"check", check}, {"scaffold", "cuboid"}, {"smooth", o.smooth.steps},
                 {"smooth_quality", o.smooth.min_quality},
-                {"optimise", o.optimise.sweeps}, {"optimise_target", o.optimise.target}, {"distance_fit", o.distance_fit.passes}, {"crease_fit", o.crease_fit.passes}, {"features", o.features.enabled}, {"feature_capture", o.features.capture},
+                {"optimise", o.optimise.sweeps}, {"optimise_target", o.optimise.target}, {"distance_fit", o.distance_fit.passes}, {"crease_fit", o.crease_fit.rounds}, {"features", o.features.enabled}, {"feature_capture", o.features.capture},
                 {"feature_cos", o.features.cos_sharp}, {"corner_cos", o.features.cos_corner},
                 {"cut_clamp", o.final_split.cut_clamp}, {"snap_factor", o.snap_factor},
                 {"split_tunnels", o.split_tunnels}, {"merge_interior", o.final_split.merge_interior}, {"extra_levels", o.extra_levels}, {"topology_raise", o.topology_raise},

@@ -228,7 +228,8 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
     clock.lap("smoothing");
     if (options.optimise.sweeps > 0) {
       say("optimisation");
-      optimise_worst_hexes(result.mesh, input.domain, iface, tags, surfaces, options.optimise, result.optimisation);
+      optimise_worst_hexes(result.mesh, input.domain, iface, tags, surfaces, options.optimise, result.optimisation,
+                           curves);
       clock.lap("optimisation");
     }
     if (options.distance_fit.passes > 0 && options.smooth.project) {
@@ -238,11 +239,12 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
                              result.distance_fit);
       clock.lap("distance_fit");
     }
-    if (options.crease_fit.passes > 0 && options.features.enabled && options.smooth.project) {
+    if (options.crease_fit.rounds > 0 && options.features.enabled && options.smooth.project) {
       say("crease fit");
       CreaseFitOptions fit = options.crease_fit;
       fit.min_quality = options.smooth.min_quality;
-      fit_creases(result.mesh, input.domain, iface, curves, surfaces, result.tolerance.rounded, fit, result.crease_fit);
+      fit_creases(result.mesh, input.domain, iface, curves, surfaces, result.tolerance.rounded, fit, options.optimise,
+                  tags, result.crease_fit);
       clock.lap("crease_fit");
     }
   }

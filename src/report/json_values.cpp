@@ -139,7 +139,8 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
                             {"moves_partial", fit.moves_partial}, {"max_distance_before", fit.max_distance_before},
                             {"max_distance_after", fit.max_distance_after}};
   const CreaseFitStats& crease = result.crease_fit;
-  report["crease_fit"] = {{"passes_performed", crease.passes_performed}, {"samples", crease.samples},
+  report["crease_fit"] = {{"rounds_performed", crease.rounds_performed}, {"passes_performed", crease.passes_performed},
+                          {"samples", crease.samples}, {"optimiser_moves", crease.optimiser_moves},
                           {"far_before", crease.far_before}, {"far_after", crease.far_after},
                           {"moves_full", crease.moves_full}, {"moves_partial", crease.moves_partial}};
   nlohmann::json volumes = nlohmann::json::array();

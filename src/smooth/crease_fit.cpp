@@ -9,6 +9,7 @@
 #include "quality/jacobian.h"
 #include "smooth/csr.h"
 #include "smooth/pinned_vertices.h"
+#include "smooth/quality_optimisation.h"
 #include "smooth/surface_projection.h"
 
 namespace hexref {
@@ -24,8 +25,10 @@ struct Sample {
 class CreaseFit {
  public:
   CreaseFit(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface, const std::vector<FeatureCurves>& curves,
-            const SurfaceIndex& surfaces, double tau, const CreaseFitOptions& options, CreaseFitStats& stats)
-      : m_(mesh), iface_(iface), curves_(curves), surfaces_(surfaces), tau_(tau), options_(options), stats_(stats),
+            const SurfaceIndex& surfaces, double tau, const CreaseFitOptions& options, std::vector<FeatureTag>& tags,
+            CreaseFitStats& stats)
+      : m_(mesh), iface_(iface), curves_(curves), surfaces_(surfaces), tau_(tau), options_(options), tags_(tags),
+        stats_(stats),
         hexes_(vertex_hexes(mesh)), pinned_(pinned_vertices(mesh, domain)) {
     for (size_t k = 0; k < curves_.size(); ++k) {
       const FeatureCurves& c = curves_[k];
@@ -38,19 +41,18 @@ class CreaseFit {
     stats_.samples = static_cast<int64_t>(samples_.size());
   }
 
-  void run() {
+  // One round: up to options.passes sweeps over the samples; the number of moves.
+  int64_t round() {
     mesh_minimum_ = minimum_scaled_jacobian(m_);
-    stats_.far_before = count_far();
+    int64_t moves = 0;
     for (int pass = 0; pass < options_.passes; ++pass) {
       ++stats_.passes_performed;
-      if (sweep() == 0) break;
+      const int64_t moved = sweep();
+      if (moved == 0) break;
+      moves += moved;
     }
-    stats_.far_after = count_far();
+    return moves;
   }
-
- private:
-  static constexpr int kCandidates = 4;
-  static constexpr int kHalvings = 5;  // fractions 1, 1/2, ..., 1/32
 
   int64_t count_far() const {
     const InterfaceEdgeDistance distance(m_, iface_, tau_);
@@ -58,6 +60,10 @@ class CreaseFit {
     for (const Sample& s : samples_) far += distance(s.p) > options_.goal * tau_;
     return far;
   }
+
+ private:
+  static constexpr int kCandidates = 4;
+  static constexpr int kHalvings = 5;  // fractions 1, 1/2, ..., 1/32
 
   int64_t sweep() {
     InterfaceEdgeDistance distance(m_, iface_, tau_);
@@ -70,6 +76,7 @@ class CreaseFit {
       for (uint32_t v : candidates(s)) {
         if (moved[v] || !pull(v, s, d)) continue;
         moved[v] = 1, ++moves;
+        if (!tags_.empty() && tags_[v] == FeatureTag::Smooth) tags_[v] = s.corner >= 0 ? FeatureTag::Corner : FeatureTag::Edge;
         distance.moved(v);
         break;
       }
@@ -185,6 +192,7 @@ class CreaseFit {
   const SurfaceIndex& surfaces_;
   const double tau_;
   const CreaseFitOptions& options_;
+  std::vector<FeatureTag>& tags_;
   CreaseFitStats& stats_;
   const Csr hexes_;  // the hexes around each vertex
   const std::vector<char> pinned_;
@@ -196,9 +204,21 @@ class CreaseFit {
 }  // namespace
 
 void fit_creases(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface, const std::vector<FeatureCurves>& curves,
-                 const SurfaceIndex& surfaces, double tau, const CreaseFitOptions& options, CreaseFitStats& stats) {
-  if (options.passes <= 0 || curves.empty()) return;
-  CreaseFit(mesh, domain, iface, curves, surfaces, tau, options, stats).run();
+                 const SurfaceIndex& surfaces, double tau, const CreaseFitOptions& options,
+                 const OptimiseOptions& optimise, std::vector<FeatureTag>& tags, CreaseFitStats& stats) {
+  if (options.rounds <= 0 || options.passes <= 0 || curves.empty()) return;
+  CreaseFit fit(mesh, domain, iface, curves, surfaces, tau, options, tags, stats);
+  stats.far_before = fit.count_far();
+  for (int round = 0; round < options.rounds; ++round) {
+    ++stats.rounds_performed;
+    if (fit.round() == 0) break;
+    if (optimise.sweeps > 0) {
+      OptimiseStats again;
+      optimise_worst_hexes(mesh, domain, iface, tags, surfaces, optimise, again, curves);
+      stats.optimiser_moves += again.moves_kept;
+    }
+  }
+  stats.far_after = fit.count_far();
 }
 
 }  // namespace hexref

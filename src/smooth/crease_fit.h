@@ -14,8 +14,12 @@
 //   - every hex around the vertex keeps all 8 corner determinants positive (exact orient3d on the new doubles)
 //     and a scaled Jacobian of at least min(its value before, max(min_quality, the mesh's minimum before the
 //     fit)), or, when no move passes that, at least min(its value before, the mesh's minimum before the fit).
-// So no hex inverts and the mesh's minimum scaled Jacobian does not decrease. A vertex moves at most once a pass;
-// `passes` passes (moves accumulate fractions). Box vertices, hanging nodes and their masters stay.
+// A vertex moves at most once a pass; `passes` passes make a round (moves accumulate fractions). After each round
+// the local optimisation (smooth/quality_optimisation.h) works on the hexes below its target, the crease vertices
+// sliding but not moving away from the creases: it makes room for the next round (measured, fandisk level 6: one
+// round of 8 passes leaves max 1.68 tau_r, 8 rounds of 4 passes 0.84). Both stages keep every hex positive and
+// never decrease the mesh's minimum scaled Jacobian, by construction. Box vertices, hanging nodes and their
+// masters stay.
 //
 // Arithmetic: positions, distances and the quality bound in floating point; the positivity gate exact.
 // Deterministic: sequential over the samples in order (objects, then the canonical segment order), independent of
@@ -26,25 +30,32 @@
 
 #include "core/hex_mesh.h"
 #include "features/feature_curves.h"
+#include "features/feature_detection.h"
 #include "features/interface_quads.h"
 #include "octree/surface_index.h"
+#include "smooth/quality_optimisation.h"
 
 namespace hexref {
 
 struct CreaseFitOptions {
-  int passes = 8;            // 0: off
+  int rounds = 8;            // rounds of (passes, then the local optimisation); 0: off
+  int passes = 4;            // sweeps over the samples per round
   double goal = 0.5;         // samples farther than goal * tau_r from the interface edges are worked on
   double min_quality = 0.3;  // the smoothing's quality floor (0: positivity only)
 };
 
 struct CreaseFitStats {
-  int passes_performed = 0;
+  int rounds_performed = 0, passes_performed = 0;
   int64_t samples = 0;
   int64_t far_before = 0, far_after = 0;  // samples farther than goal * tau_r, before and after
   int64_t moves_full = 0, moves_partial = 0;
+  int64_t optimiser_moves = 0;  // moves kept by the local optimisation between the rounds
 };
 
+// tags (per vertex, or empty): a moved Smooth vertex becomes Edge (Corner when pulled onto a feature corner), so
+// later stages keep it on the crease. optimise: the local optimisation run after each round (sweeps = 0: none).
 void fit_creases(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface, const std::vector<FeatureCurves>& curves,
-                 const SurfaceIndex& surfaces, double tau, const CreaseFitOptions& options, CreaseFitStats& stats);
+                 const SurfaceIndex& surfaces, double tau, const CreaseFitOptions& options,
+                 const OptimiseOptions& optimise, std::vector<FeatureTag>& tags, CreaseFitStats& stats);
 
 }  // namespace hexref

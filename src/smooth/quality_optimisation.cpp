@@ -20,8 +20,9 @@ constexpr int32_t kStays = -2, kVolume = -1;  // otherwise: the 0-based object o
 class Optimiser {
  public:
   Optimiser(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface, const std::vector<FeatureTag>& tags,
-            const SurfaceIndex& surfaces, const OptimiseOptions& options, OptimiseStats& stats)
-      : m_(mesh), surfaces_(surfaces), options_(options), stats_(stats) {
+            const SurfaceIndex& surfaces, const OptimiseOptions& options, OptimiseStats& stats,
+            const std::vector<FeatureCurves>& curves)
+      : m_(mesh), surfaces_(surfaces), options_(options), stats_(stats), curves_(curves) {
     build_vertex_hexes();
     classify(domain, iface, tags);
   }
@@ -69,8 +70,11 @@ class Optimiser {
     for (size_t v = 0; v < n; ++v) {
       if (pinned[v]) role_[v] = kStays;
       if (role_[v] == kStays || iface.vertex_object[v] < 0) continue;
+      const int object = iface.vertex_object[v];
       const bool smooth = tags.empty() || tags[v] == FeatureTag::Smooth;
-      role_[v] = smooth ? iface.vertex_object[v] : kStays;
+      const bool crease = !smooth && tags[v] == FeatureTag::Edge && object < static_cast<int>(curves_.size());
+      role_[v] = smooth || crease ? object : kStays;
+      if (crease) guarded_.push_back(static_cast<uint32_t>(v));
     }
   }
 
@@ -129,6 +133,12 @@ class Optimiser {
     return true;
   }
 
+  // The distance from p to the creases of v's object (INFINITY beyond the curves' radius).
+  double crease_distance(uint32_t v, const Vec3& p) const {
+    Vec3 q;
+    return curves_[role_[v]].nearest_point(p, q) ? norm(q - p) : INFINITY;
+  }
+
   Vec3 place(uint32_t v, const Vec3& p) const {
     return role_[v] >= 0 ? project_onto_surface(surfaces_, role_[v], p) : p;
   }
@@ -152,9 +162,12 @@ class Optimiser {
     }
     if (norm(gradient) > 0) directions.push_back((1.0 / norm(gradient)) * gradient);
     double best = f0;
+    const bool guarded = std::binary_search(guarded_.begin(), guarded_.end(), v);
+    const double crease_before = guarded ? crease_distance(v, start) : 0;
     for (double step = 0.25 * h; step >= h / 32 && !(best > f0); step *= 0.5)
       for (const Vec3& d : directions) {
         const Vec3 p = place(v, start + step * d);
+        if (guarded && crease_distance(v, p) > crease_before) continue;
         double f;
         if (all_above(v, p, best, worst_hex, &f)) best = f, out = p;
       }
@@ -178,6 +191,8 @@ class Optimiser {
   OptimiseStats& stats_;
   std::vector<uint32_t> start_, items_;  // CSR: the hexes around each vertex
   std::vector<int32_t> role_;
+  const std::vector<FeatureCurves>& curves_;
+  std::vector<uint32_t> guarded_;  // ascending: crease vertices, kept from moving away from the creases
 };
 
 
@@ -185,9 +200,9 @@ class Optimiser {
 
 void optimise_worst_hexes(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface,
                           const std::vector<FeatureTag>& tags, const SurfaceIndex& surfaces, const OptimiseOptions& options,
-                          OptimiseStats& stats) {
+                          OptimiseStats& stats, const std::vector<FeatureCurves>& curves) {
   stats.min_scaled_jacobian_before = minimum_scaled_jacobian(mesh);
-  if (options.sweeps > 0) Optimiser(mesh, domain, iface, tags, surfaces, options, stats).run();
+  if (options.sweeps > 0) Optimiser(mesh, domain, iface, tags, surfaces, options, stats, curves).run();
   stats.min_scaled_jacobian_after = minimum_scaled_jacobian(mesh);
 }
 

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "core/hex_mesh.h"
+#include "features/feature_curves.h"
 #include "features/feature_detection.h"
 #include "features/interface_quads.h"
 #include "octree/surface_index.h"
@@ -42,8 +43,11 @@ struct OptimiseStats {
   double min_scaled_jacobian_before = 0, min_scaled_jacobian_after = 0;
 };
 
+// curves (per object, or empty): with them an Edge-tagged vertex (a crease vertex) may move too, projected onto
+// its surface like a smooth vertex, but only to where it is not farther from the input's creases than before
+// (so the crease fit's work is kept); without them it stays.
 void optimise_worst_hexes(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface,
                           const std::vector<FeatureTag>& tags, const SurfaceIndex& surfaces, const OptimiseOptions& options,
-                          OptimiseStats& stats);
+                          OptimiseStats& stats, const std::vector<FeatureCurves>& curves = {});
 
 }  // namespace hexref
