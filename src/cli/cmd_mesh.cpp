@@ -39,7 +39,7 @@ const std::vector<OptionSpec> kMeshOptions = with_level_set_options({
     {"--optimise", true, "sweeps of local optimisation of the hexes below --optimise-target after smoothing, exact gate (default 4; 0: none)"},
     {"--optimise-target", true, "scaled Jacobian below which hexes are optimised (default 0.5)"},
     {"--distance-fit", true, "passes pulling interface vertices farther than the tolerance towards their surface, exact gate (default 4; 0: none)"},
-    {"--crease-fit", true, "rounds pulling interface vertices onto the input's creases where these are far from the interface edges, then optimising, exact gate (default 8; 0: none)"},
+    {"--crease-fit", true, "rounds pulling interface vertices onto the input's creases where these are far from the interface edges, then optimising, exact gate (default 16; 0: none)"},
     {"--features", false, "feature detection and crease rules (default)"},
     {"--no-feature-capture", false, "keep the per-vertex tags; do not put interface edge chains on the input's creases"},
     {"--no-features", false, "no feature detection: every interface vertex uses the surface rule"},
@@ -161,7 +161,7 @@ MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
   o.distance_fit.passes = args.integer("--distance-fit", 4);
   if (o.distance_fit.passes < 0 || o.distance_fit.passes > 100)
     throw Error(ErrorKind::BadOption, "--distance-fit must be in [0, 100]");
-  o.crease_fit.rounds = args.integer("--crease-fit", 8);
+  o.crease_fit.rounds = args.integer("--crease-fit", 16);
   if (o.crease_fit.rounds < 0 || o.crease_fit.rounds > 100)
     throw Error(ErrorKind::BadOption, "--crease-fit must be in [0, 100]");
   if (args.has("--features") && args.has("--no-features"))

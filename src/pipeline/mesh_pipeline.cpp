@@ -228,8 +228,7 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
     clock.lap("smoothing");
     if (options.optimise.sweeps > 0) {
       say("optimisation");
-      optimise_worst_hexes(result.mesh, input.domain, iface, tags, surfaces, options.optimise, result.optimisation,
-                           curves);
+      optimise_worst_hexes(result.mesh, input.domain, iface, tags, surfaces, options.optimise, result.optimisation);
       clock.lap("optimisation");
     }
     if (options.distance_fit.passes > 0 && options.smooth.project) {

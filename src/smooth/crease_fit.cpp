@@ -4,6 +4,7 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "core/parallel.h"
 #include "exact/point_triangle_distance.h"
 #include "features/crease_distance.h"
 #include "quality/jacobian.h"
@@ -29,7 +30,13 @@ class CreaseFit {
             CreaseFitStats& stats)
       : m_(mesh), iface_(iface), curves_(curves), surfaces_(surfaces), tau_(tau), options_(options), tags_(tags),
         stats_(stats),
-        hexes_(vertex_hexes(mesh)), pinned_(pinned_vertices(mesh, domain)) {
+        hexes_(vertex_hexes(mesh)), pinned_(pinned_vertices(mesh, domain)), distance_(mesh, iface, tau),
+        quality_(mesh.hexes.size()) {
+    parallel_for(size_t(0), m_.hexes.size(), [&](size_t e) { quality_[e] = scaled_jacobian(hex_points(m_, e)); });
+    mesh_minimum_ = quality_.empty() ? 1 : *std::min_element(quality_.begin(), quality_.end());
+    filed_.assign(m_.vertices.size(), kNotFiled);
+    for (uint32_t v = 0; v < m_.vertices.size(); ++v)
+      if (iface_.vertex_object[v] >= 0 && !pinned_[v]) file_vertex(v);
     for (size_t k = 0; k < curves_.size(); ++k) {
       const FeatureCurves& c = curves_[k];
       for (const Vec3& p : crease_samples(c, 0.25 * tau_)) {
@@ -41,48 +48,82 @@ class CreaseFit {
     stats_.samples = static_cast<int64_t>(samples_.size());
   }
 
-  // One round: up to options.passes sweeps over the samples; the number of moves.
-  int64_t round() {
-    mesh_minimum_ = minimum_scaled_jacobian(m_);
-    int64_t moves = 0;
+  // One round: up to options.passes sweeps over the samples that were far at its start; the vertices it moved
+  // (ascending).
+  std::vector<uint32_t> round() {
+    std::vector<uint32_t> far;
+    for (size_t i = 0; i < samples_.size(); ++i)
+      if (distance_(samples_[i].p) > options_.goal * tau_) far.push_back(static_cast<uint32_t>(i));
+    std::vector<int> moved_in(m_.vertices.size(), -1);  // the last pass that moved the vertex
+    std::vector<uint32_t> moved;
     for (int pass = 0; pass < options_.passes; ++pass) {
       ++stats_.passes_performed;
-      const int64_t moved = sweep();
-      if (moved == 0) break;
-      moves += moved;
+      int64_t moves = 0;
+      for (uint32_t i : far) {
+        const Sample& s = samples_[i];
+        const double d = distance_(s.p);
+        if (!(d > options_.goal * tau_)) continue;
+        for (uint32_t v : candidates(s)) {
+          if (moved_in[v] == pass || !pull(v, s, d)) continue;
+          if (moved_in[v] < 0) moved.push_back(v);
+          moved_in[v] = pass, ++moves;
+          if (!tags_.empty() && tags_[v] == FeatureTag::Smooth)
+            tags_[v] = s.corner >= 0 ? FeatureTag::Corner : FeatureTag::Edge;
+          moved_vertex(v);
+          break;
+        }
+      }
+      if (moves == 0) break;
     }
-    return moves;
+    std::sort(moved.begin(), moved.end());
+    return moved;
+  }
+
+  // The hexes within two hex rings of the vertices (per hex: 1 when inside).
+  std::vector<char> hexes_near(const std::vector<uint32_t>& vertices) const {
+    std::vector<char> ring(m_.hexes.size(), 0), out(m_.hexes.size(), 0);
+    for (uint32_t v : vertices)
+      for (uint32_t i = hexes_.start[v]; i < hexes_.start[v + 1]; ++i) ring[hexes_.items[i]] = 1;
+    for (size_t e = 0; e < ring.size(); ++e)
+      if (ring[e])
+        for (uint32_t u : m_.hexes[e])
+          for (uint32_t i = hexes_.start[u]; i < hexes_.start[u + 1]; ++i) out[hexes_.items[i]] = 1;
+    return out;
   }
 
   int64_t count_far() const {
-    const InterfaceEdgeDistance distance(m_, iface_, tau_);
     int64_t far = 0;
-    for (const Sample& s : samples_) far += distance(s.p) > options_.goal * tau_;
+    for (const Sample& s : samples_) far += distance_(s.p) > options_.goal * tau_;
     return far;
+  }
+
+  // The vertices of the hexes flagged, with their positions (before another stage moves them).
+  std::vector<std::pair<uint32_t, Vec3>> positions_in(const std::vector<char>& hexes) const {
+    std::vector<uint32_t> vertices;
+    for (size_t e = 0; e < hexes.size(); ++e)
+      if (hexes[e])
+        for (uint32_t v : m_.hexes[e]) vertices.push_back(v);
+    std::sort(vertices.begin(), vertices.end());
+    vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+    std::vector<std::pair<uint32_t, Vec3>> out;
+    for (uint32_t v : vertices) out.push_back({v, m_.vertices[v]});
+    return out;
+  }
+
+  // After another stage moved some of these vertices: the search structures, the hex qualities and the mesh's
+  // minimum follow them.
+  void refresh(const std::vector<std::pair<uint32_t, Vec3>>& before) {
+    for (const auto& [v, x] : before)
+      if (!(m_.vertices[v] == x)) {
+        if (filed_[v] != kNotFiled) moved_vertex(v);
+        update_quality(v);
+      }
+    mesh_minimum_ = quality_.empty() ? 1 : *std::min_element(quality_.begin(), quality_.end());
   }
 
  private:
   static constexpr int kCandidates = 4;
   static constexpr int kHalvings = 5;  // fractions 1, 1/2, ..., 1/32
-
-  int64_t sweep() {
-    InterfaceEdgeDistance distance(m_, iface_, tau_);
-    file_vertices();
-    std::vector<char> moved(m_.vertices.size(), 0);
-    int64_t moves = 0;
-    for (const Sample& s : samples_) {
-      const double d = distance(s.p);
-      if (!(d > options_.goal * tau_)) continue;
-      for (uint32_t v : candidates(s)) {
-        if (moved[v] || !pull(v, s, d)) continue;
-        moved[v] = 1, ++moves;
-        if (!tags_.empty() && tags_[v] == FeatureTag::Smooth) tags_[v] = s.corner >= 0 ? FeatureTag::Corner : FeatureTag::Edge;
-        distance.moved(v);
-        break;
-      }
-    }
-    return moves;
-  }
 
   int64_t cell(double x) const { return static_cast<int64_t>(std::floor(x / tau_)); }
   static int64_t key(int64_t i, int64_t j, int64_t k) {
@@ -91,13 +132,19 @@ class CreaseFit {
     return (w(i) << 42) | (w(j) << 21) | w(k);
   }
 
-  void file_vertices() {
-    grid_.clear();
-    for (uint32_t v = 0; v < m_.vertices.size(); ++v)
-      if (iface_.vertex_object[v] >= 0 && !pinned_[v]) {
-        const Vec3& x = m_.vertices[v];
-        grid_[key(cell(x.x), cell(x.y), cell(x.z))].push_back(v);
-      }
+  void file_vertex(uint32_t v) {
+    const Vec3& x = m_.vertices[v];
+    filed_[v] = key(cell(x.x), cell(x.y), cell(x.z));
+    grid_[filed_[v]].push_back(v);
+  }
+
+  void moved_vertex(uint32_t v) {
+    distance_.moved(v);
+    const Vec3& x = m_.vertices[v];
+    if (key(cell(x.x), cell(x.y), cell(x.z)) == filed_[v]) return;
+    std::vector<uint32_t>& list = grid_[filed_[v]];
+    list.erase(std::find(list.begin(), list.end(), v));
+    file_vertex(v);
   }
 
   // The movable interface vertices of the sample's object within 3 tau_r, nearest first (ties: lower id).
@@ -150,10 +197,10 @@ class CreaseFit {
   // Moves v by the largest admissible fraction towards a target (see the header); true when it moved.
   bool pull(uint32_t v, const Sample& s, double sample_distance) {
     const Vec3 start = m_.vertices[v];
-    const double allowed = std::max(tau_, surface_distance(v, start));
+    double allowed = -1;  // max(tau_r, v's distance to its surface), computed when first needed
     std::vector<double> bound;
     for (uint32_t i = hexes_.start[v]; i < hexes_.start[v + 1]; ++i)
-      bound.push_back(std::min(scaled_jacobian(hex_points(m_, hexes_.items[i])), std::max(options_.min_quality, mesh_minimum_)));
+      bound.push_back(std::min(quality_[hexes_.items[i]], std::max(options_.min_quality, mesh_minimum_)));
     const std::vector<Vec3> goals = targets(v, s);
     for (int tier = 0; tier < 2; ++tier) {
       if (tier == 1) {
@@ -164,10 +211,17 @@ class CreaseFit {
         double t = 1;
         for (int k = 0; k <= kHalvings; ++k, t *= 0.5) {
           const Vec3 p = start + t * (goal - start);
-          if (!(distance_via(v, p, s.p) < sample_distance) || surface_distance(v, p) > allowed) continue;
+          if (!(distance_via(v, p, s.p) < sample_distance)) continue;
+          // The goal lies on the surface (a crease point), so p is within |p - goal| of it; the projection
+          // (the costly part) only when that does not settle it.
+          if ((1 - t) * norm(goal - start) + 1e-9 * tau_ > tau_) {
+            if (allowed < 0) allowed = std::max(tau_, surface_distance(v, start));
+            if (surface_distance(v, p) > allowed) continue;
+          }
           m_.vertices[v] = p;
           if (admissible(v, bound)) {
             ++(k == 0 ? stats_.moves_full : stats_.moves_partial);
+            update_quality(v);
             return true;
           }
         }
@@ -175,6 +229,11 @@ class CreaseFit {
     }
     m_.vertices[v] = start;
     return false;
+  }
+
+  void update_quality(uint32_t v) {
+    for (uint32_t i = hexes_.start[v]; i < hexes_.start[v + 1]; ++i)
+      quality_[hexes_.items[i]] = scaled_jacobian(hex_points(m_, hexes_.items[i]));
   }
 
   bool admissible(uint32_t v, const std::vector<double>& bound) const {
@@ -197,8 +256,12 @@ class CreaseFit {
   const Csr hexes_;  // the hexes around each vertex
   const std::vector<char> pinned_;
   std::vector<Sample> samples_;
+  InterfaceEdgeDistance distance_;  // kept current through moved_vertex()
+  std::vector<double> quality_;  // per hex, its scaled Jacobian (kept current)
+  double mesh_minimum_ = 1;      // their minimum (neither the moves nor the optimisation lower it)
+  static constexpr int64_t kNotFiled = INT64_MIN;
+  std::vector<int64_t> filed_;  // per vertex: the grid cell it is filed in, kNotFiled if it cannot move
   std::unordered_map<int64_t, std::vector<uint32_t>> grid_;  // movable interface vertices by cell of side tau_r
-  double mesh_minimum_ = 1;
 };
 
 }  // namespace
@@ -211,11 +274,15 @@ void fit_creases(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface, c
   stats.far_before = fit.count_far();
   for (int round = 0; round < options.rounds; ++round) {
     ++stats.rounds_performed;
-    if (fit.round() == 0) break;
+    const std::vector<uint32_t> moved = fit.round();
+    if (moved.empty()) break;
     if (optimise.sweeps > 0) {
+      const std::vector<char> focus = fit.hexes_near(moved);
+      const auto before = fit.positions_in(focus);
       OptimiseStats again;
-      optimise_worst_hexes(mesh, domain, iface, tags, surfaces, optimise, again, curves);
+      optimise_worst_hexes(mesh, domain, iface, tags, surfaces, optimise, again, curves, focus);
       stats.optimiser_moves += again.moves_kept;
+      fit.refresh(before);
     }
   }
   stats.far_after = fit.count_far();

@@ -38,7 +38,7 @@
 namespace hexref {
 
 struct CreaseFitOptions {
-  int rounds = 8;            // rounds of (passes, then the local optimisation); 0: off
+  int rounds = 16;           // rounds of (passes, then the local optimisation); 0: off
   int passes = 4;            // sweeps over the samples per round
   double goal = 0.5;         // samples farther than goal * tau_r from the interface edges are worked on
   double min_quality = 0.3;  // the smoothing's quality floor (0: positivity only)

@@ -28,10 +28,12 @@ class Optimiser {
   }
 
   // Gauss-Seidel: worst hex first (then hex index), its vertices in id order, each vertex once per sweep.
-  void run() {
+  void run(const std::vector<char>& focus) {
     std::vector<double> q(m_.hexes.size());
     for (int sweep = 0; sweep < options_.sweeps; ++sweep) {
-      parallel_for(size_t(0), m_.hexes.size(), [&](size_t e) { q[e] = scaled_jacobian(hex_points(m_, e)); });
+      parallel_for(size_t(0), m_.hexes.size(), [&](size_t e) {
+        q[e] = focus.empty() || focus[e] ? scaled_jacobian(hex_points(m_, e)) : 2;
+      });
       std::vector<std::pair<double, uint32_t>> worst;
       for (size_t e = 0; e < q.size(); ++e)
         if (q[e] < options_.target) worst.push_back({q[e], static_cast<uint32_t>(e)});
@@ -200,10 +202,11 @@ class Optimiser {
 
 void optimise_worst_hexes(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface,
                           const std::vector<FeatureTag>& tags, const SurfaceIndex& surfaces, const OptimiseOptions& options,
-                          OptimiseStats& stats, const std::vector<FeatureCurves>& curves) {
-  stats.min_scaled_jacobian_before = minimum_scaled_jacobian(mesh);
-  if (options.sweeps > 0) Optimiser(mesh, domain, iface, tags, surfaces, options, stats, curves).run();
-  stats.min_scaled_jacobian_after = minimum_scaled_jacobian(mesh);
+                          OptimiseStats& stats, const std::vector<FeatureCurves>& curves,
+                          const std::vector<char>& focus) {
+  if (focus.empty()) stats.min_scaled_jacobian_before = minimum_scaled_jacobian(mesh);
+  if (options.sweeps > 0) Optimiser(mesh, domain, iface, tags, surfaces, options, stats, curves).run(focus);
+  if (focus.empty()) stats.min_scaled_jacobian_after = minimum_scaled_jacobian(mesh);
 }
 
 }  // namespace hexref

@@ -45,9 +45,11 @@ struct OptimiseStats {
 
 // curves (per object, or empty): with them an Edge-tagged vertex (a crease vertex) may move too, projected onto
 // its surface like a smooth vertex, but only to where it is not farther from the input's creases than before
-// (so the crease fit's work is kept); without them it stays.
+// (so the crease fit's work is kept); without them it stays. focus (per hex, or empty: all): only the flagged
+// hexes below the target are worked on (and the stats' minima are not measured).
 void optimise_worst_hexes(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface,
                           const std::vector<FeatureTag>& tags, const SurfaceIndex& surfaces, const OptimiseOptions& options,
-                          OptimiseStats& stats, const std::vector<FeatureCurves>& curves = {});
+                          OptimiseStats& stats, const std::vector<FeatureCurves>& curves = {},
+                          const std::vector<char>& focus = {});
 
 }  // namespace hexref
