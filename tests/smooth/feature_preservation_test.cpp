@@ -59,10 +59,9 @@ TEST(FeaturePreservation, FandiskCreasesLieOnInterfaceEdges) {
   const auto dir = testing::shared_meshes_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/data/meshes is not present";
   ReadNotes notes;
-  // Measured at level 6: max 2.12 tau_r, mean 0.61 tau_r (0.62 without capture). Most fandisk chains are
-  // refused by the exact gate (moving a chamfer onto a concave or shallow crease would invert a hex), so the
-  // acceptance bound (tau_r) is NOT met here; this test holds the measured state so that it cannot get worse.
-  expect_creases_kept("fandisk", read_surface((dir / "fandisk.obj").string(), notes), 6, 2.2);
+  // Measured at level 6: max 0.97 tau_r, mean 0.32 tau_r (without the crease fit, smooth/crease_fit.h: max 2.02,
+  // mean 0.61; the exact gate of the capture refuses most whole-chain moves). The acceptance bound: tau_r.
+  expect_creases_kept("fandisk", read_surface((dir / "fandisk.obj").string(), notes), 6);
 }
 
 // The grid search of the crease measurement returns the brute-force nearest interface edge, near the interface
