@@ -260,9 +260,10 @@ Meshed mesh_scene(const Scene& scene, CheckLevel check, const Box3* domain, int 
   const PipelineInput pin = make_pipeline_input(m.input, domain ? *domain : default_domain(m.input));
   MeshOptions o;
   if (smooth_steps >= 0) o.smooth.steps = smooth_steps;
-  if (smooth_steps == 0) {  // no position post-processing at all (feature capture, the optimiser and the distance fit depend on order)
+  if (smooth_steps == 0) {  // no position post-processing at all (feature capture, the optimiser, the distance and crease fits depend on order)
     o.optimise.sweeps = 0;
     o.distance_fit.passes = 0;
+    o.crease_fit.rounds = 0;
     o.features.capture = false;
   }
   o.levels = effective_levels(scene, pin.domain.longest_side());

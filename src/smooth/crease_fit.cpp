@@ -32,8 +32,14 @@ class CreaseFit {
         stats_(stats),
         hexes_(vertex_hexes(mesh)), pinned_(pinned_vertices(mesh, domain)), distance_(mesh, iface, tau),
         quality_(mesh.hexes.size()) {
-    parallel_for(size_t(0), m_.hexes.size(), [&](size_t e) { quality_[e] = scaled_jacobian(hex_points(m_, e)); });
+    std::vector<double> condition(m_.hexes.size()), ratio(m_.hexes.size());
+    parallel_for(size_t(0), m_.hexes.size(), [&](size_t e) {
+      const HexPoints x = hex_points(m_, e);
+      quality_[e] = scaled_jacobian(x), condition[e] = condition_number(x), ratio[e] = edge_ratio(x);
+    });
     mesh_minimum_ = quality_.empty() ? 1 : *std::min_element(quality_.begin(), quality_.end());
+    max_condition_ = condition.empty() ? 1 : *std::max_element(condition.begin(), condition.end());
+    max_edge_ratio_ = ratio.empty() ? 1 : *std::max_element(ratio.begin(), ratio.end());
     filed_.assign(m_.vertices.size(), kNotFiled);
     for (uint32_t v = 0; v < m_.vertices.size(); ++v)
       if (iface_.vertex_object[v] >= 0 && !pinned_[v]) file_vertex(v);
@@ -90,6 +96,9 @@ class CreaseFit {
           for (uint32_t i = hexes_.start[u]; i < hexes_.start[u + 1]; ++i) out[hexes_.items[i]] = 1;
     return out;
   }
+
+  double max_condition() const { return max_condition_; }
+  double max_edge_ratio() const { return max_edge_ratio_; }
 
   int64_t count_far() const {
     int64_t far = 0;
@@ -198,9 +207,13 @@ class CreaseFit {
   bool pull(uint32_t v, const Sample& s, double sample_distance) {
     const Vec3 start = m_.vertices[v];
     double allowed = -1;  // max(tau_r, v's distance to its surface), computed when first needed
-    std::vector<double> bound;
-    for (uint32_t i = hexes_.start[v]; i < hexes_.start[v + 1]; ++i)
+    std::vector<double> bound, condition_bound, ratio_bound;
+    for (uint32_t i = hexes_.start[v]; i < hexes_.start[v + 1]; ++i) {
+      const HexPoints x = hex_points(m_, hexes_.items[i]);
       bound.push_back(std::min(quality_[hexes_.items[i]], std::max(options_.min_quality, mesh_minimum_)));
+      condition_bound.push_back(std::max(condition_number(x), max_condition_));
+      ratio_bound.push_back(std::max(edge_ratio(x), max_edge_ratio_));
+    }
     const std::vector<Vec3> goals = targets(v, s);
     for (int tier = 0; tier < 2; ++tier) {
       if (tier == 1) {
@@ -219,7 +232,7 @@ class CreaseFit {
             if (surface_distance(v, p) > allowed) continue;
           }
           m_.vertices[v] = p;
-          if (admissible(v, bound)) {
+          if (admissible(v, bound, condition_bound, ratio_bound)) {
             ++(k == 0 ? stats_.moves_full : stats_.moves_partial);
             update_quality(v);
             return true;
@@ -236,11 +249,14 @@ class CreaseFit {
       quality_[hexes_.items[i]] = scaled_jacobian(hex_points(m_, hexes_.items[i]));
   }
 
-  bool admissible(uint32_t v, const std::vector<double>& bound) const {
+  bool admissible(uint32_t v, const std::vector<double>& bound, const std::vector<double>& condition_bound,
+                  const std::vector<double>& ratio_bound) const {
     for (uint32_t i = hexes_.start[v]; i < hexes_.start[v + 1]; ++i) {
       const HexPoints x = hex_points(m_, hexes_.items[i]);
+      const uint32_t k = i - hexes_.start[v];
       if (!corners_positive_exact(x)) return false;
-      if (options_.min_quality > 0 && scaled_jacobian(x) < bound[i - hexes_.start[v]]) return false;
+      if (options_.min_quality > 0 && scaled_jacobian(x) < bound[k]) return false;
+      if (condition_number(x) > condition_bound[k] || edge_ratio(x) > ratio_bound[k]) return false;
     }
     return true;
   }
@@ -259,6 +275,7 @@ class CreaseFit {
   InterfaceEdgeDistance distance_;  // kept current through moved_vertex()
   std::vector<double> quality_;  // per hex, its scaled Jacobian (kept current)
   double mesh_minimum_ = 1;      // their minimum (neither the moves nor the optimisation lower it)
+  double max_condition_ = 1, max_edge_ratio_ = 1;  // the mesh's, before the fit
   static constexpr int64_t kNotFiled = INT64_MIN;
   std::vector<int64_t> filed_;  // per vertex: the grid cell it is filed in, kNotFiled if it cannot move
   std::unordered_map<int64_t, std::vector<uint32_t>> grid_;  // movable interface vertices by cell of side tau_r
@@ -279,8 +296,10 @@ void fit_creases(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface, c
     if (optimise.sweeps > 0) {
       const std::vector<char> focus = fit.hexes_near(moved);
       const auto before = fit.positions_in(focus);
+      OptimiseOptions capped = optimise;
+      capped.max_condition = fit.max_condition(), capped.max_edge_ratio = fit.max_edge_ratio();
       OptimiseStats again;
-      optimise_worst_hexes(mesh, domain, iface, tags, surfaces, optimise, again, curves, focus);
+      optimise_worst_hexes(mesh, domain, iface, tags, surfaces, capped, again, curves, focus);
       stats.optimiser_moves += again.moves_kept;
       fit.refresh(before);
     }

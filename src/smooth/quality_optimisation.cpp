@@ -181,10 +181,32 @@ class Optimiser {
     const Vec3 start = m_.vertices[v];
     Vec3 p;
     if (!(best_move(v, p) > 0)) return 0;
+    const std::vector<std::array<double, 2>> caps = shape_caps(v);
     m_.vertices[v] = p;
-    if (incident_hexes_positive(v)) return 1;
+    if (incident_hexes_positive(v) && within_caps(v, caps)) return 1;
     m_.vertices[v] = start;
     return 0;
+  }
+
+  // Per hex around v: the largest condition number and edge ratio it may end with (empty: no caps).
+  std::vector<std::array<double, 2>> shape_caps(uint32_t v) const {
+    std::vector<std::array<double, 2>> caps;
+    if (!(options_.max_condition > 0 || options_.max_edge_ratio > 0)) return caps;
+    for (uint32_t i = start_[v]; i < start_[v + 1]; ++i) {
+      const HexPoints x = hex_points(m_, items_[i]);
+      caps.push_back({options_.max_condition > 0 ? std::max(condition_number(x), options_.max_condition) : INFINITY,
+                      options_.max_edge_ratio > 0 ? std::max(edge_ratio(x), options_.max_edge_ratio) : INFINITY});
+    }
+    return caps;
+  }
+
+  bool within_caps(uint32_t v, const std::vector<std::array<double, 2>>& caps) const {
+    if (caps.empty()) return true;
+    for (uint32_t i = start_[v]; i < start_[v + 1]; ++i) {
+      const HexPoints x = hex_points(m_, items_[i]);
+      if (condition_number(x) > caps[i - start_[v]][0] || edge_ratio(x) > caps[i - start_[v]][1]) return false;
+    }
+    return true;
   }
 
   HexMesh& m_;

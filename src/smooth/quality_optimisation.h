@@ -34,6 +34,9 @@ namespace hexref {
 struct OptimiseOptions {
   int sweeps = 4;        // passes over the work list (0: off)
   double target = 0.5;   // hexes with a scaled Jacobian below this are worked on
+  // When > 0: a move is also refused when a hex around the vertex ends with a condition number (edge ratio)
+  // above max(its value before, this); the crease fit passes the mesh's maxima before it.
+  double max_condition = 0, max_edge_ratio = 0;
 };
 
 struct OptimiseStats {
