@@ -131,7 +131,7 @@ class CreaseFit {
   }
 
  private:
-  static constexpr int kCandidates = 4;
+  static constexpr int kCandidates = 8;
   static constexpr int kHalvings = 5;  // fractions 1, 1/2, ..., 1/32
 
   int64_t cell(double x) const { return static_cast<int64_t>(std::floor(x / tau_)); }

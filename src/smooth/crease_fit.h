@@ -2,28 +2,31 @@
 // beyond the paper; spec/smoothing.md, "crease fit").
 //
 // The cut-cell interface chamfers a crease, and feature capture (features/feature_capture.h) moves whole chains,
-// which the exact gate mostly refuses where the hexes beside the crease are thin (fandisk: 16 of 770 chain
-// vertices moved). Here the measure of features/crease_distance.h drives single-vertex moves: for every crease
-// sample (points every tau_r / 4 along the sharp input edges, feature corners included) farther than goal * tau_r
-// from every interface edge, the nearest movable interface vertices of the sample's object (up to kCandidates,
-// within 3 tau_r, nearest first, ties by id) are tried in turn; one goes the largest fraction t in {1, 1/2, ...,
-// 1/32} of the way to a target (tried in order: a feature corner itself when the sample is one; otherwise the
-// vertex's nearest point of the creases, then the sample) such that
+// which the exact gate mostly refuses where the hexes beside the crease are thin (fandisk level 6: 16 of 770 chain
+// vertices moved; most of the refused hexes invert). Here the measure of features/crease_distance.h drives
+// single-vertex moves: for every crease sample (points every tau_r / 4 along the sharp input edges, feature
+// corners included) farther than goal * tau_r from every interface edge, the nearest movable interface vertices
+// of the sample's object (up to 8, within 3 tau_r, nearest first, ties by id) are tried in turn; the first that
+// can goes the largest fraction t in {1, 1/2, ..., 1/32} of the way to a target (tried in order: the feature
+// corner when the sample is one; otherwise the vertex's nearest point of the creases, then the sample) such that
 //   - the sample gets strictly closer to the interface edges at the vertex,
 //   - the vertex stays within max(tau_r, its distance before) of its surface (the accuracy bound keeps holding),
-//   - every hex around the vertex keeps all 8 corner determinants positive (exact orient3d on the new doubles)
-//     and a scaled Jacobian of at least min(its value before, max(min_quality, the mesh's minimum before the
-//     fit)), or, when no move passes that, at least min(its value before, the mesh's minimum before the fit).
+//   - every hex around the vertex keeps all 8 corner determinants positive (exact orient3d on the new doubles),
+//     a scaled Jacobian of at least min(its value before, max(min_quality, m)) with m the mesh's current minimum,
+//     or, when no move passes that, at least min(its value before, m), and a condition number and an edge ratio
+//     of at most max(its value before, the mesh's maximum before the fit) (the scaled Jacobian alone lets a hex
+//     be squashed flat: measured, fandisk level 6 max condition 21 -> 1193 without these two bounds).
 // A vertex moves at most once a pass; `passes` passes make a round (moves accumulate fractions). After each round
-// the local optimisation (smooth/quality_optimisation.h) works on the hexes below its target, the crease vertices
-// sliding but not moving away from the creases: it makes room for the next round (measured, fandisk level 6: one
-// round of 8 passes leaves max 1.68 tau_r, 8 rounds of 4 passes 0.84). Both stages keep every hex positive and
-// never decrease the mesh's minimum scaled Jacobian, by construction. Box vertices, hanging nodes and their
-// masters stay.
+// the local optimisation (smooth/quality_optimisation.h, with the same condition and edge-ratio caps) works on the
+// hexes below its target within two hex rings of the moved vertices, the crease vertices sliding on their
+// surface but never away from the creases: it makes room for the next round (measured, fandisk level 6: one round
+// of 8 passes leaves max 1.68 tau_r, 16 rounds of 4 passes 0.96). Neither stage inverts a hex, lowers the mesh's
+// minimum scaled Jacobian or raises its maximum condition number or edge ratio, by construction. Box vertices,
+// hanging nodes and their masters stay. A moved vertex is tagged Edge (Corner at a feature corner).
 //
-// Arithmetic: positions, distances and the quality bound in floating point; the positivity gate exact.
-// Deterministic: sequential over the samples in order (objects, then the canonical segment order), independent of
-// the thread count.
+// Arithmetic: positions, distances and the quality bounds in floating point; the positivity gate exact.
+// Deterministic: sequential over the samples in order (objects, then the canonical segment order); the
+// optimisation is sequential too; the result does not depend on the thread count.
 #pragma once
 #include <cstdint>
 #include <vector>
