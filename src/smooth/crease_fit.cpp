@@ -65,20 +65,30 @@ class CreaseFit {
     for (int pass = 0; pass < options_.passes; ++pass) {
       ++stats_.passes_performed;
       int64_t moves = 0;
+      std::vector<uint32_t> again;  // the samples to try in the next pass
       for (uint32_t i : far) {
         const Sample& s = samples_[i];
         const double d = distance_(s.p);
         if (!(d > options_.goal * tau_)) continue;
+        bool skipped = false;  // a candidate already moved in this pass (it may move for this sample next pass)
         for (uint32_t v : candidates(s)) {
-          if (moved_in[v] == pass || !pull(v, s, d)) continue;
+          if (moved_in[v] == pass) {
+            skipped = true;
+            continue;
+          }
+          if (!pull(v, s, d)) continue;
           if (moved_in[v] < 0) moved.push_back(v);
-          moved_in[v] = pass, ++moves;
+          moved_in[v] = pass, ++moves, skipped = true;
           if (!tags_.empty() && tags_[v] == FeatureTag::Smooth)
             tags_[v] = s.corner >= 0 ? FeatureTag::Corner : FeatureTag::Edge;
           moved_vertex(v);
           break;
         }
+        // A sample none of whose candidates could move waits for the next round (the optimisation in between
+        // changes the hexes the gate looks at; the passes of this round hardly do).
+        if (skipped) again.push_back(i);
       }
+      far = std::move(again);
       if (moves == 0) break;
     }
     std::sort(moved.begin(), moved.end());
@@ -134,7 +144,8 @@ class CreaseFit {
   static constexpr int kCandidates = 8;
   static constexpr int kHalvings = 5;  // fractions 1, 1/2, ..., 1/32
 
-  int64_t cell(double x) const { return static_cast<int64_t>(std::floor(x / tau_)); }
+  // The vertex grid's cells have the side of the candidates' search radius, 3 tau_r.
+  int64_t cell(double x) const { return static_cast<int64_t>(std::floor(x / (3 * tau_))); }
   static int64_t key(int64_t i, int64_t j, int64_t k) {
     constexpr int64_t kSpan = int64_t(1) << 21;
     auto w = [&](int64_t x) { return ((x % kSpan) + kSpan) % kSpan; };
@@ -160,9 +171,9 @@ class CreaseFit {
   std::vector<uint32_t> candidates(const Sample& s) const {
     std::vector<std::pair<double, uint32_t>> near;
     const int64_t ci = cell(s.p.x), cj = cell(s.p.y), ck = cell(s.p.z);
-    for (int64_t i = -3; i <= 3; ++i)
-      for (int64_t j = -3; j <= 3; ++j)
-        for (int64_t k = -3; k <= 3; ++k) {
+    for (int64_t i = -1; i <= 1; ++i)
+      for (int64_t j = -1; j <= 1; ++j)
+        for (int64_t k = -1; k <= 1; ++k) {
           const auto it = grid_.find(key(ci + i, cj + j, ck + k));
           if (it == grid_.end()) continue;
           for (uint32_t v : it->second) {
@@ -207,17 +218,19 @@ class CreaseFit {
   bool pull(uint32_t v, const Sample& s, double sample_distance) {
     const Vec3 start = m_.vertices[v];
     double allowed = -1;  // max(tau_r, v's distance to its surface), computed when first needed
-    std::vector<double> bound, condition_bound, ratio_bound;
-    for (uint32_t i = hexes_.start[v]; i < hexes_.start[v + 1]; ++i) {
-      const HexPoints x = hex_points(m_, hexes_.items[i]);
-      bound.push_back(std::min(quality_[hexes_.items[i]], std::max(options_.min_quality, mesh_minimum_)));
-      condition_bound.push_back(std::max(condition_number(x), max_condition_));
-      ratio_bound.push_back(std::max(edge_ratio(x), max_edge_ratio_));
-    }
+    std::vector<double> bound, condition_bound, ratio_bound;  // per hex around v, computed when first needed
+    auto compute_bounds = [&] {
+      for (uint32_t i = hexes_.start[v]; i < hexes_.start[v + 1]; ++i) {
+        const HexPoints x = hex_points(m_, hexes_.items[i]);
+        bound.push_back(std::min(quality_[hexes_.items[i]], std::max(options_.min_quality, mesh_minimum_)));
+        condition_bound.push_back(std::max(condition_number(x), max_condition_));
+        ratio_bound.push_back(std::max(edge_ratio(x), max_edge_ratio_));
+      }
+    };
     const std::vector<Vec3> goals = targets(v, s);
     for (int tier = 0; tier < 2; ++tier) {
       if (tier == 1) {
-        if (!(options_.min_quality > mesh_minimum_)) break;  // otherwise the first tier had this bound
+        if (bound.empty() || !(options_.min_quality > mesh_minimum_)) break;  // else the first tier had this bound
         for (double& b : bound) b = std::min(b, mesh_minimum_);
       }
       for (const Vec3& goal : goals) {
@@ -231,6 +244,7 @@ class CreaseFit {
             if (allowed < 0) allowed = std::max(tau_, surface_distance(v, start));
             if (surface_distance(v, p) > allowed) continue;
           }
+          if (bound.empty()) compute_bounds();
           m_.vertices[v] = p;
           if (admissible(v, bound, condition_bound, ratio_bound)) {
             ++(k == 0 ? stats_.moves_full : stats_.moves_partial);
@@ -278,7 +292,7 @@ class CreaseFit {
   double max_condition_ = 1, max_edge_ratio_ = 1;  // the mesh's, before the fit
   static constexpr int64_t kNotFiled = INT64_MIN;
   std::vector<int64_t> filed_;  // per vertex: the grid cell it is filed in, kNotFiled if it cannot move
-  std::unordered_map<int64_t, std::vector<uint32_t>> grid_;  // movable interface vertices by cell of side tau_r
+  std::unordered_map<int64_t, std::vector<uint32_t>> grid_;  // movable interface vertices by cell of side 3 tau_r
 };
 
 }  // namespace
