@@ -13,11 +13,13 @@
 #include "core/surface.h"
 #include "decimate/boundary_merge.h"
 #include "input/load_input.h"
+#include "features/crease_distance.h"
 #include "features/feature_capture.h"
 #include "features/feature_detection.h"
 #include "invariants/mesh_invariants.h"
 #include "quality/jacobian.h"
 #include "smooth/centroid_smoothing.h"
+#include "smooth/crease_fit.h"
 #include "smooth/distance_fit.h"
 #include "smooth/quality_optimisation.h"
 #include "subdivide/cell_tree.h"
@@ -43,6 +45,7 @@ struct MeshOptions {
   SmoothOptions smooth;      // S46-S57 (steps = 0: no smoothing)
   OptimiseOptions optimise;  // S57+: local optimisation of the worst hexes after smoothing (sweeps = 0: off)
   DistanceFitOptions distance_fit;  // then interface vertices beyond the tolerance pulled in (passes = 0: off)
+  CreaseFitOptions crease_fit;      // then interface vertices pulled onto the input's creases (passes = 0: off)
   BoundaryMergeOptions boundary_merge;  // S59, last (max_angle_degrees < 0: off); min_quality set from smooth
   CheckLevel check = CheckLevel::Cheap;
   uint64_t max_memory = 0;   // bytes; each attempt (also a raised one) is refused over it (resource_estimate.h); 0: none
@@ -83,6 +86,7 @@ struct MeshResult {
   SmoothStats smoothing;
   OptimiseStats optimisation;
   DistanceFitStats distance_fit;
+  CreaseFitStats crease_fit;
   BoundaryMergeStats boundary_merge;
   JacobianSummary quality;  // of the output mesh (histogram included)
   std::vector<InvariantReport> invariants;
@@ -90,6 +94,7 @@ struct MeshResult {
   std::vector<RegionVolume> region_volumes;
   double max_distance_mesh_to_surface = 0;
   double max_distance_surface_to_mesh = 0;
+  CreaseDistance crease_distance;  // the input's creases to the interface edges (features/crease_distance.h)
   int64_t inverted = 0;
   double min_scaled_jacobian = 0;
   double mean_scaled_jacobian = 0;

@@ -20,17 +20,20 @@ constexpr int32_t kStays = -2, kVolume = -1;  // otherwise: the 0-based object o
 class Optimiser {
  public:
   Optimiser(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface, const std::vector<FeatureTag>& tags,
-            const SurfaceIndex& surfaces, const OptimiseOptions& options, OptimiseStats& stats)
-      : m_(mesh), surfaces_(surfaces), options_(options), stats_(stats) {
+            const SurfaceIndex& surfaces, const OptimiseOptions& options, OptimiseStats& stats,
+            const std::vector<FeatureCurves>& curves)
+      : m_(mesh), surfaces_(surfaces), options_(options), stats_(stats), curves_(curves) {
     build_vertex_hexes();
     classify(domain, iface, tags);
   }
 
   // Gauss-Seidel: worst hex first (then hex index), its vertices in id order, each vertex once per sweep.
-  void run() {
+  void run(const std::vector<char>& focus) {
     std::vector<double> q(m_.hexes.size());
     for (int sweep = 0; sweep < options_.sweeps; ++sweep) {
-      parallel_for(size_t(0), m_.hexes.size(), [&](size_t e) { q[e] = scaled_jacobian(hex_points(m_, e)); });
+      parallel_for(size_t(0), m_.hexes.size(), [&](size_t e) {
+        q[e] = focus.empty() || focus[e] ? scaled_jacobian(hex_points(m_, e)) : 2;
+      });
       std::vector<std::pair<double, uint32_t>> worst;
       for (size_t e = 0; e < q.size(); ++e)
         if (q[e] < options_.target) worst.push_back({q[e], static_cast<uint32_t>(e)});
@@ -69,8 +72,11 @@ class Optimiser {
     for (size_t v = 0; v < n; ++v) {
       if (pinned[v]) role_[v] = kStays;
       if (role_[v] == kStays || iface.vertex_object[v] < 0) continue;
+      const int object = iface.vertex_object[v];
       const bool smooth = tags.empty() || tags[v] == FeatureTag::Smooth;
-      role_[v] = smooth ? iface.vertex_object[v] : kStays;
+      const bool crease = !smooth && tags[v] == FeatureTag::Edge && object < static_cast<int>(curves_.size());
+      role_[v] = smooth || crease ? object : kStays;
+      if (crease) guarded_.push_back(static_cast<uint32_t>(v));
     }
   }
 
@@ -129,6 +135,12 @@ class Optimiser {
     return true;
   }
 
+  // The distance from p to the creases of v's object (INFINITY beyond the curves' radius).
+  double crease_distance(uint32_t v, const Vec3& p) const {
+    Vec3 q;
+    return curves_[role_[v]].nearest_point(p, q) ? norm(q - p) : INFINITY;
+  }
+
   Vec3 place(uint32_t v, const Vec3& p) const {
     return role_[v] >= 0 ? project_onto_surface(surfaces_, role_[v], p) : p;
   }
@@ -152,9 +164,12 @@ class Optimiser {
     }
     if (norm(gradient) > 0) directions.push_back((1.0 / norm(gradient)) * gradient);
     double best = f0;
+    const bool guarded = std::binary_search(guarded_.begin(), guarded_.end(), v);
+    const double crease_before = guarded ? crease_distance(v, start) : 0;
     for (double step = 0.25 * h; step >= h / 32 && !(best > f0); step *= 0.5)
       for (const Vec3& d : directions) {
         const Vec3 p = place(v, start + step * d);
+        if (guarded && crease_distance(v, p) > crease_before) continue;
         double f;
         if (all_above(v, p, best, worst_hex, &f)) best = f, out = p;
       }
@@ -166,10 +181,32 @@ class Optimiser {
     const Vec3 start = m_.vertices[v];
     Vec3 p;
     if (!(best_move(v, p) > 0)) return 0;
+    const std::vector<std::array<double, 2>> caps = shape_caps(v);
     m_.vertices[v] = p;
-    if (incident_hexes_positive(v)) return 1;
+    if (incident_hexes_positive(v) && within_caps(v, caps)) return 1;
     m_.vertices[v] = start;
     return 0;
+  }
+
+  // Per hex around v: the largest condition number and edge ratio it may end with (empty: no caps).
+  std::vector<std::array<double, 2>> shape_caps(uint32_t v) const {
+    std::vector<std::array<double, 2>> caps;
+    if (!(options_.max_condition > 0 || options_.max_edge_ratio > 0)) return caps;
+    for (uint32_t i = start_[v]; i < start_[v + 1]; ++i) {
+      const HexPoints x = hex_points(m_, items_[i]);
+      caps.push_back({options_.max_condition > 0 ? std::max(condition_number(x), options_.max_condition) : INFINITY,
+                      options_.max_edge_ratio > 0 ? std::max(edge_ratio(x), options_.max_edge_ratio) : INFINITY});
+    }
+    return caps;
+  }
+
+  bool within_caps(uint32_t v, const std::vector<std::array<double, 2>>& caps) const {
+    if (caps.empty()) return true;
+    for (uint32_t i = start_[v]; i < start_[v + 1]; ++i) {
+      const HexPoints x = hex_points(m_, items_[i]);
+      if (condition_number(x) > caps[i - start_[v]][0] || edge_ratio(x) > caps[i - start_[v]][1]) return false;
+    }
+    return true;
   }
 
   HexMesh& m_;
@@ -178,6 +215,8 @@ class Optimiser {
   OptimiseStats& stats_;
   std::vector<uint32_t> start_, items_;  // CSR: the hexes around each vertex
   std::vector<int32_t> role_;
+  const std::vector<FeatureCurves>& curves_;
+  std::vector<uint32_t> guarded_;  // ascending: crease vertices, kept from moving away from the creases
 };
 
 
@@ -185,10 +224,11 @@ class Optimiser {
 
 void optimise_worst_hexes(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface,
                           const std::vector<FeatureTag>& tags, const SurfaceIndex& surfaces, const OptimiseOptions& options,
-                          OptimiseStats& stats) {
-  stats.min_scaled_jacobian_before = minimum_scaled_jacobian(mesh);
-  if (options.sweeps > 0) Optimiser(mesh, domain, iface, tags, surfaces, options, stats).run();
-  stats.min_scaled_jacobian_after = minimum_scaled_jacobian(mesh);
+                          OptimiseStats& stats, const std::vector<FeatureCurves>& curves,
+                          const std::vector<char>& focus) {
+  if (focus.empty()) stats.min_scaled_jacobian_before = minimum_scaled_jacobian(mesh);
+  if (options.sweeps > 0) Optimiser(mesh, domain, iface, tags, surfaces, options, stats, curves).run(focus);
+  if (focus.empty()) stats.min_scaled_jacobian_after = minimum_scaled_jacobian(mesh);
 }
 
 }  // namespace hexref

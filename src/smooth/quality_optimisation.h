@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "core/hex_mesh.h"
+#include "features/feature_curves.h"
 #include "features/feature_detection.h"
 #include "features/interface_quads.h"
 #include "octree/surface_index.h"
@@ -33,6 +34,9 @@ namespace hexref {
 struct OptimiseOptions {
   int sweeps = 4;        // passes over the work list (0: off)
   double target = 0.5;   // hexes with a scaled Jacobian below this are worked on
+  // When > 0: a move is also refused when a hex around the vertex ends with a condition number (edge ratio)
+  // above max(its value before, this); the crease fit passes the mesh's maxima before it.
+  double max_condition = 0, max_edge_ratio = 0;
 };
 
 struct OptimiseStats {
@@ -42,8 +46,13 @@ struct OptimiseStats {
   double min_scaled_jacobian_before = 0, min_scaled_jacobian_after = 0;
 };
 
+// curves (per object, or empty): with them an Edge-tagged vertex (a crease vertex) may move too, projected onto
+// its surface like a smooth vertex, but only to where it is not farther from the input's creases than before
+// (so the crease fit's work is kept); without them it stays. focus (per hex, or empty: all): only the flagged
+// hexes below the target are worked on (and the stats' minima are not measured).
 void optimise_worst_hexes(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface,
                           const std::vector<FeatureTag>& tags, const SurfaceIndex& surfaces, const OptimiseOptions& options,
-                          OptimiseStats& stats);
+                          OptimiseStats& stats, const std::vector<FeatureCurves>& curves = {},
+                          const std::vector<char>& focus = {});
 
 }  // namespace hexref
