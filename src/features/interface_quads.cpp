@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <climits>
 
+#include "invariants/face_coverage.h"
+#include "invariants/face_table.h"
+
 namespace hexref {
 
 InterfaceSet interface_quads(const HexMesh& mesh, const std::vector<int>& parent_region) {
@@ -59,6 +62,23 @@ InterfaceSet interface_quads(const HexMesh& mesh, const std::vector<int>& parent
     for (int k = 0; k < 4; ++k) q.v[k] = mesh.hexes[inner->hex][kHexFaces[inner->face][k]];
     for (uint32_t v : q.v) s.vertex_object[v] = q.object;
     s.quads.push_back(q);
+  }
+  if (!mesh.hanging.empty()) {
+    // Under a coarse face covered through hanging nodes (boundary merging, S59) the finer faces are the interface,
+    // oriented out of the object's hex: as faces of the finer hex, or reversed when the coarse hex is the object's.
+    const FaceTable table(mesh, FaceTable::Faces::RegionBoundaries);
+    for (const FaceCover& c : covered_faces(mesh, table))
+      for (int i = 0; i < c.count; ++i) {
+        const FaceTable::Entry& fine = table.entries()[c.fine[i]];
+        const int rf = mesh.region[fine.hex()], rc = mesh.region[table.entries()[c.coarse].hex()];
+        if (rf == rc) continue;
+        InterfaceQuad q;
+        q.v = FaceTable::cyclic(mesh, fine);
+        q.object = object_of(rf, rc);
+        if (q.object < 0 && (q.object = object_of(rc, rf)) >= 0) std::reverse(q.v.begin(), q.v.end());
+        for (uint32_t v : q.v) s.vertex_object[v] = q.object;
+        s.quads.push_back(q);
+      }
   }
   s.vertex_quad_start.assign(mesh.vertices.size() + 1, 0);
   for (const auto& q : s.quads)

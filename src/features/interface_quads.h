@@ -1,7 +1,8 @@
 // The interface of the mesh (paper S35): the quads between a hex of object k's region and a hex of its parent
 // region, each with its object, oriented as a face of the object's hex (normal pointing out of the object).
 //
-// Arguments: a conforming hex mesh with regions; parent_region[k] = the region just outside object k (region
+// Arguments: a conforming hex mesh with regions (a coarse face covered through hanging nodes, S59, contributes
+// its finer faces); parent_region[k] = the region just outside object k (region
 // k+1). A quad between two regions that are not object and parent (impossible after S38) gets object -1.
 // Arithmetic: combinatorial. Complexity: O(hexes log hexes) (a sorted face list).
 #pragma once
