@@ -55,6 +55,7 @@ const std::vector<OptionSpec> kMeshOptions = with_level_set_options({
     {"--extra-levels", true, "levels a run may add when two surfaces share a cell (default 2)"},
     {"--split-tunnels", false, "S38 literally: while tunnel cells remain, mesh one level deeper (within --extra-levels)"},
     {"--no-topology-raise", false, "do not mesh one level deeper (within --extra-levels) when an interface's topology differs from its surface's"},
+    {"--no-thin-part-repair", false, "when an interface's topology still differs at the deepest level, do not snap corners into parts thinner than a cell"},
     {"--snap-factor", true, "BOUNDARY corners within this many tolerances may be snapped across the surface to avoid a bridge piece (default 1)"},
     {"--scaffold", true, "cuboid (default) | voronoi: the start of the subdivision (S10-S22; voronoi needs --stop-after scaffold for now)"},
     {"--stop-after", true, "scaffold: write the scaffold itself (.vtu, cell-data 'cell' and 'object') and its report, no meshing"},
@@ -144,6 +145,7 @@ MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
   if (o.extra_levels < 0 || o.extra_levels > 4) throw Error(ErrorKind::BadOption, "--extra-levels must be in [0, 4]");
   o.split_tunnels = args.has("--split-tunnels");
   o.topology_raise = !args.has("--no-topology-raise");
+  o.thin_part_repair = !args.has("--no-thin-part-repair");
   o.final_split.merge_interior = args.has("--merge-interior");
   o.snap_factor = args.number("--snap-factor", 1.0);
   if (!(o.snap_factor >= 0 && o.snap_factor <= 2)) throw Error(ErrorKind::BadOption, "--snap-factor must be in [0, 2]");
@@ -178,9 +180,22 @@ MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
                 {"optimise", o.optimise.sweeps}, {"optimise_target", o.optimise.target}, {"distance_fit", o.distance_fit.passes}, {"features", o.features.enabled}, {"feature_capture", o.features.capture},
                 {"feature_cos", o.features.cos_sharp}, {"corner_cos", o.features.cos_corner},
                 {"cut_clamp", o.final_split.cut_clamp}, {"snap_factor", o.snap_factor},
-                {"split_tunnels", o.split_tunnels}, {"merge_interior", o.final_split.merge_interior}, {"extra_levels", o.extra_levels}, {"topology_raise", o.topology_raise},
+                {"split_tunnels", o.split_tunnels}, {"merge_interior", o.final_split.merge_interior}, {"extra_levels", o.extra_levels}, {"topology_raise", o.topology_raise}, {"thin_part_repair", o.thin_part_repair},
                 {"tolerance_rounding", args.value("--tolerance-rounding").value_or("linear")}};
   return o;
+}
+
+// Where parts thinner than a cell were found when an interface's topology still differed at the deepest level.
+void print_thin_parts(const ThinPartsResult& t) {
+  if (!t.diagnosed) return;
+  const std::string repair = t.repaired ? "the thin-part repair snapped " + std::to_string(t.snapped) + " corners into them: kept"
+                             : t.snapped ? "the thin-part repair (" + std::to_string(t.snapped) + " corners) did not restore the topology"
+                                         : "no thin-part repair";
+  std::printf("hexref mesh: %lld leaf edges (cell %.6g) cross a part thinner than a cell (%lld of them a wall); %s\n",
+              (long long)t.edges, t.leaf_edge, (long long)t.wall_edges, repair.c_str());
+  for (const ThinSpot& s : t.spots)
+    std::printf("  object %d: %s %.4g wide at (%.6g, %.6g, %.6g), %lld edges there\n", s.object + 1,
+                s.wall ? "wall" : "gap", s.width, s.at.x, s.at.y, s.at.z, (long long)s.edges);
 }
 
 }  // namespace
@@ -304,6 +319,7 @@ int cmd_mesh(const std::vector<std::string>& argv) {
                 r.description.c_str());
     for (const auto& e : r.examples) std::printf("  %s\n", e.detail.c_str());
   }
+  print_thin_parts(result.thin_parts);
   if (!ok) {
     std::printf("%s\n", args.has("--keep-invalid") ? "mesh written although invariants failed (--keep-invalid)"
                                                    : "no mesh written: invariants failed (see above; --keep-invalid writes it)");

@@ -110,6 +110,28 @@ void measure_volumes(const PipelineInput& input, MeshResult& result) {
   for (size_t e = 0; e < m.hexes.size(); ++e) result.region_volumes[m.region[e]].mesh += volume[e];
 }
 
+// The interface's topology differs at the deepest level: the thin edges (thin_parts.h) say where parts narrower
+// than a cell were missed; with `repair`, the final split is made again with a corner of each snapped into its
+// part, and kept when every interface then has its surface's topology and no more pieces are inverted.
+void repair_thin_parts(const PipelineInput& input, const CellTree& tree, const SurfaceIndex& surfaces,
+                       const CornerField& corners, FinalSplitOptions split_options, bool repair, MeshResult& result) {
+  const std::vector<ThinEdge> thin = find_thin_edges(tree, surfaces, corners);
+  static_cast<ThinParts&>(result.thin_parts) = summarize_thin_parts(thin, tree.lattice(), tree.leaf_level());
+  result.thin_parts.diagnosed = true;
+  if (!repair || thin.empty()) return;
+  split_options.thin_edges = &thin;
+  FinalSplitStats stats;
+  HexMesh repaired = build_final_mesh(tree, surfaces, corners, split_options, stats);
+  std::vector<InterfaceTopology> topology;
+  result.thin_parts.snapped = stats.thin_part_snaps;
+  const bool ok = check_interfaces(repaired, result.parent_region, input.euler, topology).ok();
+  for (const InterfaceTopology& t : topology) result.thin_parts.repaired_euler.push_back(t.euler);
+  if (!ok || stats.inverted_pieces > result.final_split.inverted_pieces) return;
+  result.mesh = std::move(repaired);
+  result.final_split = stats;
+  result.thin_parts.repaired = true;
+}
+
 }  // namespace
 
 PipelineInput make_pipeline_input(const LoadedInput& input, const Box3& domain) {
@@ -187,17 +209,23 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
     // S38/S67: the cells are "recursively subdivided till they fall into the basic cases"; a handle or a part
     // thinner than a cell closes or splits, which I-IFACE sees on the unsmoothed mesh already (smoothing does not
     // change the combinatorics). One level deeper, when the budget and the memory limit allow.
-    if (options.topology_raise && extra < options.extra_levels && !input.euler.empty()) {
+    if ((options.topology_raise || options.thin_part_repair) && !input.euler.empty()) {
       std::vector<InterfaceTopology> topology;
       if (!check_interfaces(result.mesh, result.parent_region, input.euler, topology).ok()) {
-        const ResourceEstimate deeper = estimate_resources(meshes, input.domain, attempt_levels + 1, options.split);
-        if (options.max_memory == 0 || deeper.bytes <= static_cast<double>(options.max_memory)) {
-          result.raise_reason = "an interface's topology differed from its surface's (I-IFACE) at " +
-                                std::to_string(attempt_levels) + " levels";
-          continue;
+        if (options.topology_raise && extra < options.extra_levels) {
+          const ResourceEstimate deeper = estimate_resources(meshes, input.domain, attempt_levels + 1, options.split);
+          if (options.max_memory == 0 || deeper.bytes <= static_cast<double>(options.max_memory)) {
+            result.raise_reason = "an interface's topology differed from its surface's (I-IFACE) at " +
+                                  std::to_string(attempt_levels) + " levels";
+            continue;
+          }
+          result.raise_skipped = "I-IFACE failed at " + std::to_string(attempt_levels) +
+                                 " levels; one level deeper would exceed the memory limit";
         }
-        result.raise_skipped = "I-IFACE failed at " + std::to_string(attempt_levels) +
-                               " levels; one level deeper would exceed the memory limit";
+        // No deeper level: say where parts thinner than a cell are, and try the thin-part repair.
+        say("thin parts");
+        repair_thin_parts(input, tree, surfaces, corners, split_options, options.thin_part_repair, result);
+        clock.lap("thin_parts");
       }
     }
     result.levels_raised = extra;

@@ -21,6 +21,7 @@
 #include "smooth/quality_optimisation.h"
 #include "subdivide/cell_tree.h"
 #include "subdivide/final_split.h"
+#include "subdivide/thin_parts.h"
 #include "subdivide/tolerance.h"
 #include "subdivide/vertex_classification.h"
 
@@ -37,6 +38,7 @@ struct MeshOptions {
   int extra_levels = 2;      // S38: how many levels deeper a run may go when two surfaces share a cell
   bool split_tunnels = false;  // S38 literal: go one level deeper while tunnel cells remain (costly)
   bool topology_raise = true;  // go one level deeper while an interface's topology differs from its surface's
+  bool thin_part_repair = true;  // then, at the deepest level, snap corners into parts thinner than a cell (thin_parts.h)
   double snap_factor = 1.0;  // corners within snap_factor * tolerance_rounded may be snapped (1: the BOUNDARY band)
   FeatureOptions features;  // S42-S45
   SmoothOptions smooth;      // S46-S57 (steps = 0: no smoothing)
@@ -65,12 +67,21 @@ struct RegionVolume {
   double exact = 0;     // exact volume of the input region (object minus its children; exterior: box minus objects)
 };
 
+// Parts thinner than a cell at the deepest level (thin_parts.h), and whether the snapping repair was kept.
+struct ThinPartsResult : ThinParts {
+  bool diagnosed = false;  // I-IFACE failed at the deepest level, so the thin edges were looked for
+  int64_t snapped = 0;     // corners the repair snapped (its mesh kept or not)
+  bool repaired = false;   // the repaired final split was kept: its interfaces have their surfaces' topology
+  std::vector<int64_t> repaired_euler;  // per object: the Euler characteristic of the repaired interface
+};
+
 struct MeshResult {
   HexMesh mesh;
   RoundedTolerance tolerance;   // the levels actually used (requested + levels_raised)
   int levels_raised = 0;
   std::string raise_reason;  // why the last raise happened
   std::string raise_skipped;  // why a wanted raise did not happen (empty: none wanted, or it happened)
+  ThinPartsResult thin_parts;  // filled when an interface's topology still differed at the deepest level
   Box3 domain;
   std::vector<int> parent_region;  // per object
   CellTreeStats tree;

@@ -6,6 +6,16 @@ namespace hexref {
 
 namespace {
 nlohmann::json vec(const Vec3& p) { return {p.x, p.y, p.z}; }
+
+// Parts thinner than a cell (subdivide/thin_parts.h), present when I-IFACE failed at the deepest level.
+nlohmann::json thin_parts_json(const ThinPartsResult& t) {
+  nlohmann::json spots = nlohmann::json::array();
+  for (const ThinSpot& s : t.spots)
+    spots.push_back({{"object", s.object + 1}, {"kind", s.wall ? "wall" : "gap"}, {"at", vec(s.at)},
+                     {"width", s.width}, {"edges", s.edges}});
+  return {{"edges", t.edges}, {"wall_edges", t.wall_edges}, {"leaf_edge", t.leaf_edge},
+          {"snapped", t.snapped}, {"repaired", t.repaired}, {"repaired_euler", t.repaired_euler}, {"spots", spots}};
+}
 }  // namespace
 
 nlohmann::json objects_json(const LoadedInput& input, const std::vector<std::string>& read_notes) {
@@ -83,10 +93,12 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
                            {"bridge_flips", s.bridge_flips},
                            {"bridges_kept", s.bridges_kept},
                            {"snapped_corners", s.snapped_corners},
+                           {"thin_part_snaps", s.thin_part_snaps},
                            {"centre_retries", s.centre_retries},
                            {"inverted_pieces", s.inverted_pieces},
                            {"inverted_piece_cases", s.inverted_piece_cases},
                            {"mc33_cases", s.cases}};
+  if (result.thin_parts.diagnosed) report["thin_parts"] = thin_parts_json(result.thin_parts);
   report["quality"] = {{"inverted", result.inverted},
                        {"min_scaled_jacobian", result.min_scaled_jacobian},
                        {"mean_scaled_jacobian", result.mean_scaled_jacobian},

@@ -71,7 +71,11 @@ class MeshAssembler {
   }
 
   HexMesh run() {
-    decide_ambiguous_faces();
+    for (int attempt = 0;; ++attempt) {
+      snap_thin_parts();
+      decide_ambiguous_faces();
+      if (!retry_thin_snaps(attempt)) break;
+    }
     for (int32_t leaf : tree_.leaves()) {
       check_cancelled();
       split_leaf(tree_.cells()[leaf]);
@@ -152,7 +156,8 @@ class MeshAssembler {
   // sign). Snapping one corner of a face that would make a bridge in both its cells removes the ambiguity.
   // Only corners whose every cell is a leaf at the leaf level are snapped, so that no coarse cell ever
   // becomes a cut cell and every new cut face has a neighbour of the same level.
-  bool snap_corner(LatticeIndex p, int inner, int outer, bool require_simple) {
+  enum class SnapRule { Any, Simple, JoinsOnce };
+  bool snap_corner(LatticeIndex p, int inner, int outer, SnapRule rule) {
     const CornerData& d = corners_.at(p);
     if (!(d.distance <= options_.snap_band) || snapped_.find(Lattice::key(p)) != nullptr) return false;  // once per corner
     const uint32_t n = lattice_.n();
@@ -170,10 +175,79 @@ class MeshAssembler {
     }
     const int now = region_at(p);
     if (now != inner && now != outer) return false;
-    if (require_simple && !simple_point(p, now)) return false;
+    if (rule == SnapRule::Simple && !simple_point(p, now)) return false;
+    if (rule == SnapRule::JoinsOnce && !joins_once(p, now == inner ? outer : inner)) return false;
     snapped_[Lattice::key(p)] = now == inner ? outer : inner;
     ++stats_.snapped_corners;
     return true;
+  }
+
+  // Thin-part repair: the corners of a thin edge lie in one region and the surface crosses the edge into a part
+  // narrower than the cell and back (a wall of the object or a gap outside it). Snapping one corner within the band
+  // into that part makes the part appear, one cell thick, instead of a hole (or a bridge) in the interface.
+  // A snap may only extend one piece of the target side: it joins exactly one component of it among p's 26
+  // neighbours in both adjacencies, so it makes no island and joins no two parts (which the input may keep apart);
+  // it may close a tunnel of the target side through a missed wall (or gap), which is the point of the repair.
+  // Corners of thin edges whose neighbours are not yet in the part become eligible when the part grows towards
+  // them: repeated until nothing changes.
+  void snap_thin_parts() {
+    if (!options_.thin_edges) return;
+    const int64_t before = stats_.snapped_corners;
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (const ThinEdge& e : *options_.thin_edges) {
+        if (region_at(e.a) != region_at(e.b)) continue;  // a corner is in the part already
+        const int inner = e.object + 1, outer = surfaces_.parent_region(inner);
+        auto snap = [&](LatticeIndex p) {
+          if (thin_forbidden_.find(Lattice::key(p))) return false;
+          if (!snap_corner(p, inner, outer, SnapRule::JoinsOnce)) return false;
+          thin_snapped_.try_emplace(Lattice::key(p), 1);
+          return true;
+        };
+        const bool a_first = corners_.at(e.a).distance <= corners_.at(e.b).distance;
+        changed |= snap(a_first ? e.a : e.b) || snap(a_first ? e.b : e.a);
+      }
+    }
+    stats_.thin_part_snaps = stats_.snapped_corners - before;
+    stats_.snapped_corners = before;  // snapped_corners counts the bridge snaps
+  }
+
+  // A thin-part snap that leaves a bridge no flip or bridge snap removes (its piece may invert) is not made: the
+  // thin snaps start again without the corners of the kept bridges' faces, a few times at most.
+  bool retry_thin_snaps(int attempt) {
+    constexpr int kAttempts = 4;
+    if (!options_.thin_edges || attempt + 1 >= kAttempts) return false;
+    bool forbidden = false;
+    for (uint64_t k : kept_bridge_corners_)
+      if (thin_snapped_.find(k) && thin_forbidden_.try_emplace(k, 1).second) forbidden = true;
+    if (!forbidden) return false;
+    release(snapped_, decltype(snapped_){kNoKey});
+    release(thin_snapped_, decltype(thin_snapped_){kNoKey});
+    stats_.snapped_corners = 0;
+    return true;
+  }
+
+  // The 3x3x3 block of leaf corners around p (index (dx+1) + 3 (dy+1) + 9 (dz+1)) that lie in `region`; a point
+  // outside the domain counts as not in it.
+  std::array<bool, 27> block_in(LatticeIndex p, int region) const {
+    const int64_t s = int64_t(1) << (lattice_.levels() - tree_.leaf_level());
+    std::array<bool, 27> in{};
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int64_t q[3] = {p.i + dx * s, p.j + dy * s, p.k + dz * s};
+          const int id = (dx + 1) + 3 * (dy + 1) + 9 * (dz + 1);
+          if (q[0] < 0 || q[1] < 0 || q[2] < 0 || q[0] > lattice_.n() || q[1] > lattice_.n() || q[2] > lattice_.n())
+            continue;  // outside the domain: the exterior side
+          in[id] = region_at({uint32_t(q[0]), uint32_t(q[1]), uint32_t(q[2])}) == region;
+        }
+    return in;
+  }
+
+  // p joins exactly one component of `target` around it: T26(p, target) = 1 and T6(p, target) = 1.
+  bool joins_once(LatticeIndex p, int target) const {
+    const std::array<bool, 27> in = block_in(p, target);
+    return components_around(in, false, false) == 1 && components_around(in18(in), true, true) == 1;
   }
 
   // Digital topology (Bertrand & Malandain): moving p out of its region keeps the topology of both sides iff p
@@ -181,68 +255,66 @@ class MeshAssembler {
   // (26, 6) and for (6, 26), judged on its 26 neighbours one leaf cell away (all leaf corners: checked by the
   // caller). Without this test a snap could close a torus's hole (found by a property campaign).
   bool simple_point(LatticeIndex p, int region) const {
-    const int64_t s = int64_t(1) << (lattice_.levels() - tree_.leaf_level());
-    std::array<bool, 27> in{};  // index (dx+1) + 3 (dy+1) + 9 (dz+1)
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int64_t q[3] = {p.i + dx * s, p.j + dy * s, p.k + dz * s};
-          const int id = (dx + 1) + 3 * (dy + 1) + 9 * (dz + 1);
-          if (q[0] < 0 || q[1] < 0 || q[2] < 0 || q[0] > lattice_.n() || q[1] > lattice_.n() || q[2] > lattice_.n()) {
-            in[id] = false;  // outside the domain: the exterior side
-            continue;
-          }
-          in[id] = region_at({uint32_t(q[0]), uint32_t(q[1]), uint32_t(q[2])}) == region;
-        }
+    const std::array<bool, 27> in = block_in(p, region);
     std::array<bool, 27> out;
     for (int i = 0; i < 27; ++i) out[i] = !in[i];
     return simple_26_6(in) && simple_26_6(out);
   }
 
-  // T26(p, X) = 1 and T6(p, complement) = 1 in the 3x3x3 block around p (the centre excluded).
-  static bool simple_26_6(const std::array<bool, 27>& x) {
-    auto offset = [](int id, int axis) { return (axis == 0 ? id % 3 : axis == 1 ? (id / 3) % 3 : id / 9) - 1; };
-    auto adjacent = [&](int a, int b, bool six) {
+  static int block_offset(int id, int axis) { return (axis == 0 ? id % 3 : axis == 1 ? (id / 3) % 3 : id / 9) - 1; }
+
+  // x restricted to the 18-neighbourhood (no corner of the block).
+  static std::array<bool, 27> in18(const std::array<bool, 27>& x) {
+    std::array<bool, 27> y;
+    for (int i = 0; i < 27; ++i) {
+      int nonzero = 0;
+      for (int axis = 0; axis < 3; ++axis) nonzero += block_offset(i, axis) != 0;
+      y[i] = x[i] && nonzero <= 2;
+    }
+    return y;
+  }
+
+  // Components of `member` in the block without its centre, 6- or 26-adjacent; with must_touch_centre, only
+  // those with a point 6-adjacent to the centre count.
+  static int components_around(const std::array<bool, 27>& member, bool six, bool must_touch_centre) {
+    auto adjacent = [&](int a, int b, bool six_adjacency) {
       int d = 0, m = 0;
       for (int axis = 0; axis < 3; ++axis) {
-        const int e = std::abs(offset(a, axis) - offset(b, axis));
+        const int e = std::abs(block_offset(a, axis) - block_offset(b, axis));
         if (e > 1) return false;
         d += e;
         m = std::max(m, e);
       }
-      return six ? d == 1 : m == 1;
+      return six_adjacency ? d == 1 : m == 1;
     };
-    auto components = [&](const std::array<bool, 27>& member, bool six, bool must_touch_centre) {
-      std::array<int, 27> label;
-      label.fill(-1);
-      int count = 0;
-      for (int start = 0; start < 27; ++start) {
-        if (start == 13 || !member[start] || label[start] >= 0) continue;
-        std::vector<int> stack{start};
-        label[start] = count;
-        bool touches = false;
-        while (!stack.empty()) {
-          const int a = stack.back();
-          stack.pop_back();
-          touches |= adjacent(a, 13, true);
-          for (int b = 0; b < 27; ++b)
-            if (b != 13 && member[b] && label[b] < 0 && adjacent(a, b, six)) {
-              label[b] = count;
-              stack.push_back(b);
-            }
-        }
-        if (!must_touch_centre || touches) ++count;
+    std::array<int, 27> label;
+    label.fill(-1);
+    int count = 0;
+    for (int start = 0; start < 27; ++start) {
+      if (start == 13 || !member[start] || label[start] >= 0) continue;
+      std::vector<int> stack{start};
+      label[start] = count;
+      bool touches = false;
+      while (!stack.empty()) {
+        const int a = stack.back();
+        stack.pop_back();
+        touches |= adjacent(a, 13, true);
+        for (int b = 0; b < 27; ++b)
+          if (b != 13 && member[b] && label[b] < 0 && adjacent(a, b, six)) {
+            label[b] = count;
+            stack.push_back(b);
+          }
       }
-      return count;
-    };
-    std::array<bool, 27> background, background18;
-    for (int i = 0; i < 27; ++i) {
-      background[i] = !x[i];
-      int nonzero = 0;
-      for (int axis = 0; axis < 3; ++axis) nonzero += offset(i, axis) != 0;
-      background18[i] = background[i] && nonzero <= 2;  // the 18-neighbourhood
+      if (!must_touch_centre || touches) ++count;
     }
-    return components(x, false, false) == 1 && components(background18, true, true) == 1;
+    return count;
+  }
+
+  // T26(p, X) = 1 and T6(p, complement) = 1 in the 3x3x3 block around p (the centre excluded).
+  static bool simple_26_6(const std::array<bool, 27>& x) {
+    std::array<bool, 27> background;
+    for (int i = 0; i < 27; ++i) background[i] = !x[i];
+    return components_around(x, false, false) == 1 && components_around(in18(background), true, true) == 1;
   }
 
   // A cube face of a leaf, keyed by its smallest lattice corner and its normal axis (shared by both cells).
@@ -288,6 +360,7 @@ class MeshAssembler {
     face_decision_.clear();
     stats_.bridge_flips = 0;
     stats_.bridges_kept = 0;
+    kept_bridge_corners_.clear();
     std::vector<CutCellInfo> cells;
     // The (cell, face) users of each face key in insertion order: a list threaded through `uses`.
     struct Use {
@@ -356,6 +429,7 @@ class MeshAssembler {
       for (int f = 0; f < 6; ++f) {
         if (!face_makes_bridge(c.inside, d, f)) continue;
         ++stats_.bridges_kept;
+        for (int i = 0; i < 4; ++i) kept_bridge_corners_.push_back(Lattice::key(c.corner[kHexFaces[f][i]]));
         if (!snap) continue;
         // Snap the face corner nearest to the surface that may be snapped.
         std::array<int, 4> order;
@@ -366,9 +440,9 @@ class MeshAssembler {
         });
         // A topology-preserving (simple) corner first; only when none is, any: an inverted hex is worse than a
         // changed interface, which I-IFACE reports.
-        for (const bool require_simple : {true, false}) {
+        for (const SnapRule rule : {SnapRule::Simple, SnapRule::Any}) {
           for (int k : order)
-            if (snap_corner(c.corner[k], c.inner, c.outer, require_simple)) {
+            if (snap_corner(c.corner[k], c.inner, c.outer, rule)) {
               snapped = true;
               break;
             }
@@ -636,6 +710,9 @@ class MeshAssembler {
   std::vector<std::pair<LatticeIndex, uint32_t>> lattice_boxes_;
   FlatMap<Key2, int8_t, HashPair64> face_decision_{{kNoKey, kNoKey}};
   FlatMap<uint64_t, int32_t, Hash64> snapped_{kNoKey};  // lattice key -> region after snapping
+  FlatMap<uint64_t, uint8_t, Hash64> thin_snapped_{kNoKey};   // corners the thin-part repair snapped
+  FlatMap<uint64_t, uint8_t, Hash64> thin_forbidden_{kNoKey};  // corners it may not snap (see retry_thin_snaps)
+  std::vector<uint64_t> kept_bridge_corners_;                  // corners of the faces of the last kept bridges
   int64_t plain_case_cells_ = 0;
 };
 

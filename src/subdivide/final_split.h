@@ -17,6 +17,7 @@
 #include "core/hex_mesh.h"
 #include "octree/surface_index.h"
 #include "subdivide/cell_tree.h"
+#include "subdivide/thin_parts.h"
 #include "subdivide/vertex_classification.h"
 
 namespace hexref {
@@ -28,6 +29,9 @@ struct FinalSplitOptions {
   // edge neighbours are all leaves of its own level, becomes one hex instead of 8; the nodes its neighbours put on
   // its faces and edges become hanging nodes (found like the adaptive ones).
   bool merge_interior = false;
+  // Thin-part repair (thin_parts.h): a corner of each of these edges, within the snap band, is snapped into the
+  // part the sampling missed, the nearer one first (S38: BOUNDARY corners may carry either sign). Null: none.
+  const std::vector<ThinEdge>* thin_edges = nullptr;
 };
 
 struct FinalSplitStats {
@@ -38,6 +42,7 @@ struct FinalSplitStats {
   int64_t tunnel_suspects = 0;         // the trilinear interpolant may join two pieces (S38 split candidates)
   int64_t bridge_flips = 0;            // ambiguous faces separated to avoid a bridge piece
   int64_t snapped_corners = 0;         // BOUNDARY corners moved across the surface to remove a kept bridge
+  int64_t thin_part_snaps = 0;         // corners snapped into a part thinner than a cell (thin-part repair)
   int64_t bridges_kept = 0;            // bridge pieces no flip could avoid (their centre is searched)
   int64_t centre_retries = 0;          // pieces whose vertex-average centre inverted a corner (then searched)
   int64_t inverted_pieces = 0;         // pieces no centre could make positive
