@@ -188,9 +188,10 @@ MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
 // Where parts thinner than a cell were found when an interface's topology still differed at the deepest level.
 void print_thin_parts(const ThinPartsResult& t) {
   if (!t.diagnosed) return;
-  const std::string repair = t.repaired ? "the thin-part repair snapped " + std::to_string(t.snapped) + " corners into them: kept"
-                             : t.snapped ? "the thin-part repair (" + std::to_string(t.snapped) + " corners) did not restore the topology"
-                                         : "no thin-part repair";
+  std::string repair = t.attempts.empty() ? "no thin-part repair" : "";
+  for (const ThinRepairAttempt& a : t.attempts)
+    repair += std::string(repair.empty() ? "" : "; ") + "snapping " + std::to_string(a.snapped) + " corners into " +
+              (a.walls ? "walls" : "gaps") + (a.kept ? " restored the topology (kept)" : " did not restore the topology");
   std::printf("hexref mesh: %lld leaf edges (cell %.6g) cross a part thinner than a cell (%lld of them a wall); %s\n",
               (long long)t.edges, t.leaf_edge, (long long)t.wall_edges, repair.c_str());
   for (const ThinSpot& s : t.spots)

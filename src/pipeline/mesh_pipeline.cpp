@@ -112,24 +112,34 @@ void measure_volumes(const PipelineInput& input, MeshResult& result) {
 
 // The interface's topology differs at the deepest level: the thin edges (thin_parts.h) say where parts narrower
 // than a cell were missed; with `repair`, the final split is made again with a corner of each snapped into its
-// part, and kept when every interface then has its surface's topology and no more pieces are inverted.
+// part, and kept when every interface then has its surface's topology and no more pieces are inverted. Walls are
+// tried first, then gaps, never both: a cell edge along a wall thinner than a cell may leave it and come back (a
+// "gap" edge), and snapping that corner out of the wall would make the very hole the wall snaps close.
 void repair_thin_parts(const PipelineInput& input, const CellTree& tree, const SurfaceIndex& surfaces,
                        const CornerField& corners, FinalSplitOptions split_options, bool repair, MeshResult& result) {
   const std::vector<ThinEdge> thin = find_thin_edges(tree, surfaces, corners);
   static_cast<ThinParts&>(result.thin_parts) = summarize_thin_parts(thin, tree.lattice(), tree.leaf_level());
   result.thin_parts.diagnosed = true;
-  if (!repair || thin.empty()) return;
-  split_options.thin_edges = &thin;
-  FinalSplitStats stats;
-  HexMesh repaired = build_final_mesh(tree, surfaces, corners, split_options, stats);
-  std::vector<InterfaceTopology> topology;
-  result.thin_parts.snapped = stats.thin_part_snaps;
-  const bool ok = check_interfaces(repaired, result.parent_region, input.euler, topology).ok();
-  for (const InterfaceTopology& t : topology) result.thin_parts.repaired_euler.push_back(t.euler);
-  if (!ok || stats.inverted_pieces > result.final_split.inverted_pieces) return;
-  result.mesh = std::move(repaired);
-  result.final_split = stats;
-  result.thin_parts.repaired = true;
+  if (!repair) return;
+  std::vector<ThinEdge> walls, gaps;
+  for (const ThinEdge& e : thin) (e.wall ? walls : gaps).push_back(e);
+  for (const std::vector<ThinEdge>* edges : {&walls, &gaps}) {
+    if (edges->empty()) continue;
+    split_options.thin_edges = edges;
+    FinalSplitStats stats;
+    HexMesh repaired = build_final_mesh(tree, surfaces, corners, split_options, stats);
+    std::vector<InterfaceTopology> topology;
+    const bool ok = check_interfaces(repaired, result.parent_region, input.euler, topology).ok();
+    ThinRepairAttempt attempt{edges == &walls, stats.thin_part_snaps, {}, stats.inverted_pieces, false};
+    for (const InterfaceTopology& t : topology) attempt.euler.push_back(t.euler);
+    attempt.kept = ok && stats.inverted_pieces <= result.final_split.inverted_pieces;
+    result.thin_parts.attempts.push_back(attempt);
+    if (!attempt.kept) continue;
+    result.mesh = std::move(repaired);
+    result.final_split = stats;
+    result.thin_parts.repaired = true;
+    return;
+  }
 }
 
 }  // namespace

@@ -67,12 +67,18 @@ struct RegionVolume {
   double exact = 0;     // exact volume of the input region (object minus its children; exterior: box minus objects)
 };
 
-// Parts thinner than a cell at the deepest level (thin_parts.h), and whether the snapping repair was kept.
+// Parts thinner than a cell at the deepest level (thin_parts.h), and the snapping repairs tried.
+struct ThinRepairAttempt {
+  bool walls = true;            // snapped into walls (else out into gaps)
+  int64_t snapped = 0;          // corners snapped
+  std::vector<int64_t> euler;   // per object: the Euler characteristic of the repaired interface
+  int64_t inverted_pieces = 0;
+  bool kept = false;            // every interface then had its surface's topology: this mesh is the result
+};
 struct ThinPartsResult : ThinParts {
   bool diagnosed = false;  // I-IFACE failed at the deepest level, so the thin edges were looked for
-  int64_t snapped = 0;     // corners the repair snapped (its mesh kept or not)
-  bool repaired = false;   // the repaired final split was kept: its interfaces have their surfaces' topology
-  std::vector<int64_t> repaired_euler;  // per object: the Euler characteristic of the repaired interface
+  std::vector<ThinRepairAttempt> attempts;
+  bool repaired = false;   // an attempt was kept
 };
 
 struct MeshResult {

@@ -13,8 +13,12 @@ nlohmann::json thin_parts_json(const ThinPartsResult& t) {
   for (const ThinSpot& s : t.spots)
     spots.push_back({{"object", s.object + 1}, {"kind", s.wall ? "wall" : "gap"}, {"at", vec(s.at)},
                      {"width", s.width}, {"edges", s.edges}});
+  nlohmann::json attempts = nlohmann::json::array();
+  for (const ThinRepairAttempt& a : t.attempts)
+    attempts.push_back({{"snapped_into", a.walls ? "walls" : "gaps"}, {"corners", a.snapped}, {"euler", a.euler},
+                        {"inverted_pieces", a.inverted_pieces}, {"kept", a.kept}});
   return {{"edges", t.edges}, {"wall_edges", t.wall_edges}, {"leaf_edge", t.leaf_edge},
-          {"snapped", t.snapped}, {"repaired", t.repaired}, {"repaired_euler", t.repaired_euler}, {"spots", spots}};
+          {"repair_attempts", attempts}, {"repaired", t.repaired}, {"spots", spots}};
 }
 }  // namespace
 

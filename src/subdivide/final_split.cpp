@@ -185,11 +185,11 @@ class MeshAssembler {
   // Thin-part repair: the corners of a thin edge lie in one region and the surface crosses the edge into a part
   // narrower than the cell and back (a wall of the object or a gap outside it). Snapping one corner within the band
   // into that part makes the part appear, one cell thick, instead of a hole (or a bridge) in the interface.
-  // A snap may only extend one piece of the target side: it joins exactly one component of it among p's 26
-  // neighbours in both adjacencies, so it makes no island and joins no two parts (which the input may keep apart);
-  // it may close a tunnel of the target side through a missed wall (or gap), which is the point of the repair.
-  // Corners of thin edges whose neighbours are not yet in the part become eligible when the part grows towards
-  // them: repeated until nothing changes.
+  // A snap may only extend one piece of the target side: among p's 26 neighbours the target side is one
+  // 26-component (T26 = 1: no two parts the input may keep apart are joined) that p touches through a face
+  // (T6 >= 1: no island made). It may join 6-components of it, which is how a missed wall sampled only at
+  // diagonal corners is closed. Corners of thin edges whose neighbours are not yet in the part become eligible
+  // when the part grows towards them: repeated until nothing changes.
   void snap_thin_parts() {
     if (!options_.thin_edges) return;
     const int64_t before = stats_.snapped_corners;
@@ -244,10 +244,10 @@ class MeshAssembler {
     return in;
   }
 
-  // p joins exactly one component of `target` around it: T26(p, target) = 1 and T6(p, target) = 1.
+  // p joins one 26-component of `target` around it and touches it through a face: T26 = 1, T6 >= 1.
   bool joins_once(LatticeIndex p, int target) const {
     const std::array<bool, 27> in = block_in(p, target);
-    return components_around(in, false, false) == 1 && components_around(in18(in), true, true) == 1;
+    return components_around(in, false, false) == 1 && components_around(in18(in), true, true) >= 1;
   }
 
   // Digital topology (Bertrand & Malandain): moving p out of its region keeps the topology of both sides iff p
