@@ -36,6 +36,7 @@ MeshOptions coarse(bool raise) {
   o.optimise.sweeps = 0;
   o.features.enabled = false;
   o.topology_raise = raise;
+  o.thin_part_repair = false;  // the raise alone (thin_parts_test.cpp tests the repair)
   return o;
 }
 

@@ -1,0 +1,165 @@
+// Parts thinner than a cell (subdivide/thin_parts.h, spec/subdivision.md "Thin parts"): a square frame whose hole
+// is closed by a membrane (one solid, genus 0) with the membrane between two planes of leaf corners. No corner
+// samples the membrane, so the interface has a hole there: a torus (one handle too many), as the skull's temporal
+// walls at levels 6 to 9. The run reports the thin edges where the membrane is and the thin-part repair snaps
+// corners into it, which restores the sphere's topology.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <functional>
+
+#include "input/domain.h"
+#include "input/load_input.h"
+#include "io/surface_writers.h"
+#include "pipeline/mesh_pipeline.h"
+#include "pipeline_support.h"
+
+namespace hexref {
+namespace {
+
+constexpr int kLevels = 4;
+constexpr double kHole = 0.25, kHeight = 0.36;  // frame [0,1]^2 x [0, kHeight], hole (kHole, 1 - kHole)^2
+
+// The boundary of a union of boxes of a 3x3x3 rectilinear grid, outward, two triangles per cell face.
+SurfaceMesh grid_solid(const std::array<double, 4>& xs, const std::array<double, 4>& ys, const std::array<double, 4>& zs,
+                       const std::function<bool(int, int, int)>& filled) {
+  SurfaceMesh m;
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 4; ++i) m.vertices.push_back({xs[i], ys[j], zs[k]});
+  auto id = [](int i, int j, int k) { return static_cast<uint32_t>(i + 4 * j + 16 * k); };
+  auto in = [&](int i, int j, int k) { return i >= 0 && j >= 0 && k >= 0 && i < 3 && j < 3 && k < 3 && filled(i, j, k); };
+  auto quad = [&](uint32_t a, uint32_t b, uint32_t c, uint32_t d) {  // counter-clockwise seen from outside
+    m.triangles.push_back({a, b, c});
+    m.triangles.push_back({a, c, d});
+  };
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) {
+        if (!in(i, j, k)) continue;
+        if (!in(i - 1, j, k)) quad(id(i, j, k), id(i, j, k + 1), id(i, j + 1, k + 1), id(i, j + 1, k));
+        if (!in(i + 1, j, k)) quad(id(i + 1, j, k), id(i + 1, j + 1, k), id(i + 1, j + 1, k + 1), id(i + 1, j, k + 1));
+        if (!in(i, j - 1, k)) quad(id(i, j, k), id(i + 1, j, k), id(i + 1, j, k + 1), id(i, j, k + 1));
+        if (!in(i, j + 1, k)) quad(id(i, j + 1, k), id(i, j + 1, k + 1), id(i + 1, j + 1, k + 1), id(i + 1, j + 1, k));
+        if (!in(i, j, k - 1)) quad(id(i, j, k), id(i, j + 1, k), id(i + 1, j + 1, k), id(i + 1, j, k));
+        if (!in(i, j, k + 1)) quad(id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1));
+      }
+  return m;
+}
+
+struct Membrane {
+  double lo = 0, hi = 0;  // its z range
+  PipelineInput input;
+};
+
+// The framed membrane; `cells` is its thickness in leaf cells (below 1: placed between two planes of corners).
+Membrane framed_membrane(double cells) {
+  const std::array<double, 4> xy = {0, kHole, 1 - kHole, 1};
+  auto frame_or_membrane = [](int i, int j, int k) { return !(i == 1 && j == 1) || k == 1; };
+  // The domain depends on the frame's bounding box only, so the membrane can be placed on its lattice.
+  const SurfaceMesh frame = grid_solid(xy, xy, {0, kHeight / 3, 2 * kHeight / 3, kHeight}, frame_or_membrane);
+  const LoadedInput bare = prepare_objects({{"frame", frame}});
+  const Box3 domain = cube_around(domain_from_margin(bare.objects, 0.1));
+  const double leaf = domain.size().z / (1 << (kLevels - 1));
+  const double plane = domain.lo.z + std::round((0.5 * kHeight - domain.lo.z) / leaf) * leaf;  // a corner plane
+  Membrane m;
+  const double middle = cells < 1 ? plane + 0.5 * leaf : plane;
+  m.lo = middle - 0.5 * cells * leaf;
+  m.hi = middle + 0.5 * cells * leaf;
+  m.input = make_pipeline_input(prepare_objects({{"framed-membrane", grid_solid(xy, xy, {0, m.lo, m.hi, kHeight}, frame_or_membrane)}}),
+                                domain);
+  return m;
+}
+
+MeshOptions options(bool repair) {
+  MeshOptions o;
+  o.levels = kLevels;
+  o.extra_levels = 0;  // the deepest level is the first: the thin parts are looked at there
+  o.smooth.steps = 0;
+  o.optimise.sweeps = 0;
+  o.features.enabled = false;
+  o.thin_part_repair = repair;
+  return o;
+}
+
+bool interface_ok(const MeshResult& r) {
+  for (const InvariantReport& i : r.invariants)
+    if (i.id == "I-IFACE") return i.ok();
+  ADD_FAILURE() << "no I-IFACE report";
+  return false;
+}
+
+TEST(ThinParts, TheMissedMembraneIsAHoleAndIsReported) {
+  const Membrane m = framed_membrane(0.1);
+  ASSERT_EQ(m.input.euler, std::vector<int64_t>{2});
+  const MeshResult r = run_mesh_pipeline(m.input, options(false), {});
+  EXPECT_FALSE(interface_ok(r));
+  ASSERT_EQ(r.interfaces.size(), 1u);
+  EXPECT_EQ(r.interfaces[0].euler, 0);  // a torus: the frame without its membrane
+  ASSERT_TRUE(r.thin_parts.diagnosed);
+  EXPECT_TRUE(r.thin_parts.attempts.empty());
+  EXPECT_GT(r.thin_parts.wall_edges, 0);
+  ASSERT_FALSE(r.thin_parts.spots.empty());
+  // The narrowest spot is the membrane: a wall, inside the hole, crossed straight by a vertical edge.
+  const ThinSpot& s = r.thin_parts.spots[0];
+  EXPECT_TRUE(s.wall);
+  EXPECT_GT(s.at.x, kHole);
+  EXPECT_LT(s.at.x, 1 - kHole);
+  EXPECT_GT(s.at.y, kHole);
+  EXPECT_LT(s.at.y, 1 - kHole);
+  EXPECT_GE(s.at.z, m.lo);
+  EXPECT_LE(s.at.z, m.hi);
+  EXPECT_NEAR(s.width, m.hi - m.lo, 1e-9);
+  EXPECT_LT(s.width, r.thin_parts.leaf_edge);
+}
+
+TEST(ThinParts, TheRepairSnapsCornersIntoTheMembrane) {
+  const MeshResult r = run_mesh_pipeline(framed_membrane(0.1).input, options(true), {});
+  EXPECT_TRUE(interface_ok(r));
+  EXPECT_TRUE(r.ok());  // no inverted hex either
+  ASSERT_EQ(r.interfaces.size(), 1u);
+  EXPECT_EQ(r.interfaces[0].euler, 2);
+  EXPECT_EQ(r.interfaces[0].components, 1);
+  ASSERT_TRUE(r.thin_parts.diagnosed);
+  EXPECT_TRUE(r.thin_parts.repaired);
+  ASSERT_EQ(r.thin_parts.attempts.size(), 1u);
+  EXPECT_TRUE(r.thin_parts.attempts[0].walls);
+  EXPECT_TRUE(r.thin_parts.attempts[0].kept);
+  EXPECT_GT(r.thin_parts.attempts[0].snapped, 0);
+  EXPECT_EQ(r.final_split.thin_part_snaps, r.thin_parts.attempts[0].snapped);
+}
+
+TEST(ThinParts, ARunWhoseTopologyMatchesIsNotDiagnosed) {
+  // A membrane two cells thick has corners inside it: nothing is missed, nothing is snapped.
+  const MeshResult r = run_mesh_pipeline(framed_membrane(2).input, options(true), {});
+  EXPECT_TRUE(interface_ok(r));
+  EXPECT_FALSE(r.thin_parts.diagnosed);
+  EXPECT_EQ(r.final_split.thin_part_snaps, 0);
+}
+
+TEST(ThinParts, TheCliReportsTheSpotsAndTheRepair) {
+  const auto dir = testing::scratch_dir("thin_parts_cli");
+  const Membrane m = framed_membrane(0.1);
+  const std::string surface = (dir / "framed-membrane.off").string();
+  write_surface(surface, m.input.objects[0].mesh);  // the CLI's default domain is the test's: cube_around, margin 0.1
+  const std::vector<std::string> common = {"--levels", std::to_string(kLevels), "--extra-levels", "0", "--smooth", "0"};
+  auto with = [&](std::vector<std::string> extra) {
+    extra.insert(extra.begin(), common.begin(), common.end());
+    return extra;
+  };
+  const testing::MeshRun repaired = testing::mesh_run({surface}, dir / "repaired.vtu", with({}));
+  EXPECT_EQ(repaired.result.exit_code, 0) << repaired.result.output;
+  ASSERT_TRUE(repaired.report.contains("thin_parts")) << repaired.report.dump(2);
+  EXPECT_TRUE(repaired.report["thin_parts"]["repaired"].get<bool>());
+  EXPECT_EQ(repaired.report["thin_parts"]["spots"][0]["kind"], "wall");
+  EXPECT_NE(repaired.result.output.find("restored the topology (kept)"), std::string::npos) << repaired.result.output;
+  const testing::MeshRun kept_hole = testing::mesh_run({surface}, dir / "hole.vtu", with({"--no-thin-part-repair"}));
+  EXPECT_EQ(kept_hole.result.exit_code, 1) << kept_hole.result.output;
+  ASSERT_TRUE(kept_hole.report.contains("thin_parts"));
+  EXPECT_FALSE(kept_hole.report["thin_parts"]["repaired"].get<bool>());
+  EXPECT_NE(kept_hole.result.output.find("thinner than a cell"), std::string::npos) << kept_hole.result.output;
+}
+
+}  // namespace
+}  // namespace hexref
