@@ -8,7 +8,7 @@ namespace {
 nlohmann::json vec(const Vec3& p) { return {p.x, p.y, p.z}; }
 
 // Parts thinner than a cell (subdivide/thin_parts.h), present when I-IFACE failed at the deepest level.
-nlohmann::json thin_parts_json(const ThinPartsResult& t) {
+nlohmann::json thin_parts_json(const ThinPartsResult& t, int64_t snaps) {
   nlohmann::json spots = nlohmann::json::array();
   for (const ThinSpot& s : t.spots)
     spots.push_back({{"object", s.object + 1}, {"kind", s.wall ? "wall" : "gap"}, {"at", vec(s.at)},
@@ -17,7 +17,8 @@ nlohmann::json thin_parts_json(const ThinPartsResult& t) {
   for (const ThinRepairAttempt& a : t.attempts)
     attempts.push_back({{"snapped_into", a.walls ? "walls" : "gaps"}, {"corners", a.snapped}, {"euler", a.euler},
                         {"inverted_pieces", a.inverted_pieces}, {"kept", a.kept}});
-  return {{"edges", t.edges}, {"wall_edges", t.wall_edges}, {"leaf_edge", t.leaf_edge},
+  // Here rather than in `subdivision`, so that runs without thin parts keep their reports (golden/).
+  return {{"edges", t.edges}, {"wall_edges", t.wall_edges}, {"leaf_edge", t.leaf_edge}, {"thin_part_snaps", snaps},
           {"repair_attempts", attempts}, {"repaired", t.repaired}, {"spots", spots}};
 }
 }  // namespace
@@ -97,12 +98,11 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
                            {"bridge_flips", s.bridge_flips},
                            {"bridges_kept", s.bridges_kept},
                            {"snapped_corners", s.snapped_corners},
-                           {"thin_part_snaps", s.thin_part_snaps},
                            {"centre_retries", s.centre_retries},
                            {"inverted_pieces", s.inverted_pieces},
                            {"inverted_piece_cases", s.inverted_piece_cases},
                            {"mc33_cases", s.cases}};
-  if (result.thin_parts.diagnosed) report["thin_parts"] = thin_parts_json(result.thin_parts);
+  if (result.thin_parts.diagnosed) report["thin_parts"] = thin_parts_json(result.thin_parts, s.thin_part_snaps);
   report["quality"] = {{"inverted", result.inverted},
                        {"min_scaled_jacobian", result.min_scaled_jacobian},
                        {"mean_scaled_jacobian", result.mean_scaled_jacobian},
