@@ -190,8 +190,9 @@ void print_thin_parts(const ThinPartsResult& t) {
   if (!t.diagnosed) return;
   std::string repair = t.attempts.empty() ? "no thin-part repair" : "";
   for (const ThinRepairAttempt& a : t.attempts)
-    repair += std::string(repair.empty() ? "" : "; ") + "snapping " + std::to_string(a.snapped) + " corners into " +
-              (a.walls ? "walls" : "gaps") + (a.kept ? " restored the topology (kept)" : " did not restore the topology");
+    repair += std::string(repair.empty() ? "" : "; ") + "at " + std::to_string(a.levels) + " levels snapping " +
+              std::to_string(a.snapped) + " corners into " + (a.walls ? "walls" : "gaps") +
+              (a.kept ? " restored the topology (kept)" : " did not restore the topology");
   std::printf("hexref mesh: %lld leaf edges (cell %.6g) cross a part thinner than a cell (%lld of them a wall); %s\n",
               (long long)t.edges, t.leaf_edge, (long long)t.wall_edges, repair.c_str());
   for (const ThinSpot& s : t.spots)

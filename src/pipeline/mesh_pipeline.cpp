@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "core/parallel.h"
 
@@ -110,6 +111,30 @@ void measure_volumes(const PipelineInput& input, MeshResult& result) {
   for (size_t e = 0; e < m.hexes.size(); ++e) result.region_volumes[m.region[e]].mesh += volume[e];
 }
 
+// What an attempt of the subdivision loop leaves in the result, to come back to it.
+struct SavedAttempt {
+  int extra = 0;
+  HexMesh mesh;
+  CellTreeStats tree;
+  ClassificationStats classification;
+  FinalSplitStats final_split;
+  ThinPartsResult thin_parts;
+};
+
+SavedAttempt save_attempt(MeshResult& r, int extra) {
+  return {extra, std::move(r.mesh), r.tree, r.classification, r.final_split, r.thin_parts};
+}
+
+void restore_attempt(SavedAttempt&& a, MeshResult& r) {
+  r.mesh = std::move(a.mesh);
+  r.tree = a.tree;
+  r.classification = a.classification;
+  r.final_split = a.final_split;
+  std::vector<ThinRepairAttempt> attempts = std::move(r.thin_parts.attempts);  // every attempt made stays listed
+  r.thin_parts = a.thin_parts;
+  r.thin_parts.attempts = std::move(attempts);
+}
+
 // The interface's topology differs at the deepest level: the thin edges (thin_parts.h) say where parts narrower
 // than a cell were missed; with `repair`, the final split is made again with a corner of each snapped into its
 // part, and kept when every interface then has its surface's topology and no more pieces are inverted. Walls are
@@ -118,6 +143,7 @@ void measure_volumes(const PipelineInput& input, MeshResult& result) {
 void repair_thin_parts(const PipelineInput& input, const CellTree& tree, const SurfaceIndex& surfaces,
                        const CornerField& corners, FinalSplitOptions split_options, bool repair, MeshResult& result) {
   const std::vector<ThinEdge> thin = find_thin_edges(tree, surfaces, corners);
+  // The thin edges of this level; the attempts of a deeper level that failed stay listed.
   static_cast<ThinParts&>(result.thin_parts) = summarize_thin_parts(thin, tree.lattice(), tree.leaf_level());
   result.thin_parts.diagnosed = true;
   if (!repair) return;
@@ -130,7 +156,7 @@ void repair_thin_parts(const PipelineInput& input, const CellTree& tree, const S
     HexMesh repaired = build_final_mesh(tree, surfaces, corners, split_options, stats);
     std::vector<InterfaceTopology> topology;
     const bool ok = check_interfaces(repaired, result.parent_region, input.euler, topology).ok();
-    ThinRepairAttempt attempt{edges == &walls, stats.thin_part_snaps, {}, stats.inverted_pieces, false};
+    ThinRepairAttempt attempt{tree.lattice().levels(), edges == &walls, stats.thin_part_snaps, {}, stats.inverted_pieces, false};
     for (const InterfaceTopology& t : topology) attempt.euler.push_back(t.euler);
     attempt.kept = ok && stats.inverted_pieces <= result.final_split.inverted_pieces;
     result.thin_parts.attempts.push_back(attempt);
@@ -183,6 +209,11 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
 
   // S38: when two surfaces pass through one leaf, split further; the cut-cell construction needs every cut
   // face between cells of one level, so the whole mesh goes one level deeper (at most extra_levels times).
+  // When the thin-part repair fails at the deepest level, the shallower levels raised for I-IFACE are made again
+  // with it, deepest first (a repair can succeed where a finer lattice samples a wall in a worse pattern); the
+  // deepest attempt stays the result when none succeeds.
+  std::vector<int> raised_for_topology;
+  std::optional<SavedAttempt> deepest;
   for (int extra = 0;; ++extra) {
     const int attempt_levels = levels + extra;
     check_memory_estimate(estimate_resources(meshes, input.domain, attempt_levels, options.split), options.max_memory);
@@ -222,11 +253,12 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
     if ((options.topology_raise || options.thin_part_repair) && !input.euler.empty()) {
       std::vector<InterfaceTopology> topology;
       if (!check_interfaces(result.mesh, result.parent_region, input.euler, topology).ok()) {
-        if (options.topology_raise && extra < options.extra_levels) {
+        if (!deepest && options.topology_raise && extra < options.extra_levels) {
           const ResourceEstimate deeper = estimate_resources(meshes, input.domain, attempt_levels + 1, options.split);
           if (options.max_memory == 0 || deeper.bytes <= static_cast<double>(options.max_memory)) {
             result.raise_reason = "an interface's topology differed from its surface's (I-IFACE) at " +
                                   std::to_string(attempt_levels) + " levels";
+            raised_for_topology.push_back(extra);
             continue;
           }
           result.raise_skipped = "I-IFACE failed at " + std::to_string(attempt_levels) +
@@ -236,12 +268,26 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
         say("thin parts");
         repair_thin_parts(input, tree, surfaces, corners, split_options, options.thin_part_repair, result);
         clock.lap("thin_parts");
+        if (options.thin_part_repair && !result.thin_parts.repaired) {
+          if (!deepest) deepest = save_attempt(result, extra);
+          if (!raised_for_topology.empty()) {  // try the next shallower level with the repair
+            const int next = raised_for_topology.back();
+            raised_for_topology.pop_back();
+            extra = next - 1;
+            continue;
+          }
+          extra = deepest->extra;
+          restore_attempt(std::move(*deepest), result);
+        } else if (deepest) {
+          result.raise_reason += "; the thin-part repair failed at " + std::to_string(levels + deepest->extra) +
+                                 " levels and restored the topology at " + std::to_string(attempt_levels);
+        }
       }
     }
     result.levels_raised = extra;
     if (extra > 0) {
       const double requested = result.tolerance.requested;
-      result.tolerance = tolerance_from_levels(attempt_levels, longest);
+      result.tolerance = tolerance_from_levels(levels + extra, longest);
       result.tolerance.requested = requested;
     }
     break;

@@ -69,6 +69,7 @@ struct RegionVolume {
 
 // Parts thinner than a cell at the deepest level (thin_parts.h), and the snapping repairs tried.
 struct ThinRepairAttempt {
+  int levels = 0;               // of the lattice it was made on
   bool walls = true;            // snapped into walls (else out into gaps)
   int64_t snapped = 0;          // corners snapped
   std::vector<int64_t> euler;   // per object: the Euler characteristic of the repaired interface
@@ -77,7 +78,7 @@ struct ThinRepairAttempt {
 };
 struct ThinPartsResult : ThinParts {
   bool diagnosed = false;  // I-IFACE failed at the deepest level, so the thin edges were looked for
-  std::vector<ThinRepairAttempt> attempts;
+  std::vector<ThinRepairAttempt> attempts;  // in the order made (a failed deepest level first, see mesh_pipeline.cpp)
   bool repaired = false;   // an attempt was kept
 };
 

@@ -15,7 +15,7 @@ nlohmann::json thin_parts_json(const ThinPartsResult& t, int64_t snaps) {
                      {"width", s.width}, {"edges", s.edges}});
   nlohmann::json attempts = nlohmann::json::array();
   for (const ThinRepairAttempt& a : t.attempts)
-    attempts.push_back({{"snapped_into", a.walls ? "walls" : "gaps"}, {"corners", a.snapped}, {"euler", a.euler},
+    attempts.push_back({{"levels", a.levels}, {"snapped_into", a.walls ? "walls" : "gaps"}, {"corners", a.snapped}, {"euler", a.euler},
                         {"inverted_pieces", a.inverted_pieces}, {"kept", a.kept}});
   // Here rather than in `subdivision`, so that runs without thin parts keep their reports (golden/).
   return {{"edges", t.edges}, {"wall_edges", t.wall_edges}, {"leaf_edge", t.leaf_edge}, {"thin_part_snaps", snaps},

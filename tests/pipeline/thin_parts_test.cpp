@@ -53,8 +53,9 @@ struct Membrane {
   PipelineInput input;
 };
 
-// The framed membrane; `cells` is its thickness in leaf cells (below 1: placed between two planes of corners).
-Membrane framed_membrane(double cells) {
+// The framed membrane; `cells` is its thickness in leaf cells of kLevels, its middle `offset` leaf cells above a
+// plane of corners (0.5 and a thickness below 1: between two planes; 0.25: also between two planes one level deeper).
+Membrane framed_membrane(double cells, double offset = 0.5) {
   const std::array<double, 4> xy = {0, kHole, 1 - kHole, 1};
   auto frame_or_membrane = [](int i, int j, int k) { return !(i == 1 && j == 1) || k == 1; };
   // The domain depends on the frame's bounding box only, so the membrane can be placed on its lattice.
@@ -64,7 +65,7 @@ Membrane framed_membrane(double cells) {
   const double leaf = domain.size().z / (1 << (kLevels - 1));
   const double plane = domain.lo.z + std::round((0.5 * kHeight - domain.lo.z) / leaf) * leaf;  // a corner plane
   Membrane m;
-  const double middle = cells < 1 ? plane + 0.5 * leaf : plane;
+  const double middle = plane + offset * leaf;
   m.lo = middle - 0.5 * cells * leaf;
   m.hi = middle + 0.5 * cells * leaf;
   m.input = make_pipeline_input(prepare_objects({{"framed-membrane", grid_solid(xy, xy, {0, m.lo, m.hi, kHeight}, frame_or_membrane)}}),
@@ -132,10 +133,52 @@ TEST(ThinParts, TheRepairSnapsCornersIntoTheMembrane) {
 
 TEST(ThinParts, ARunWhoseTopologyMatchesIsNotDiagnosed) {
   // A membrane two cells thick has corners inside it: nothing is missed, nothing is snapped.
-  const MeshResult r = run_mesh_pipeline(framed_membrane(2).input, options(true), {});
+  const MeshResult r = run_mesh_pipeline(framed_membrane(2, 0).input, options(true), {});
   EXPECT_TRUE(interface_ok(r));
   EXPECT_FALSE(r.thin_parts.diagnosed);
   EXPECT_EQ(r.final_split.thin_part_snaps, 0);
+}
+
+// The membrane is missed at kLevels and one level deeper. With half the snap band, its corners one level deeper are
+// too far from it to snap (0.2 leaf cells of kLevels against 0.125), those at kLevels are not (against 0.25): the
+// repair fails at the deepest level and the run goes back to the shallower one, where it succeeds.
+TEST(ThinParts, AFailedRepairAtTheDeepestLevelGoesBackToAShallowerOne) {
+  const Membrane m = framed_membrane(0.1, 0.25);
+  MeshOptions o = options(true);
+  o.extra_levels = 1;
+  o.snap_factor = 0.5;
+  const MeshResult r = run_mesh_pipeline(m.input, o, {});
+  EXPECT_TRUE(interface_ok(r));
+  EXPECT_TRUE(r.ok());
+  EXPECT_EQ(r.tolerance.levels, kLevels);
+  EXPECT_EQ(r.levels_raised, 0);
+  EXPECT_TRUE(r.thin_parts.repaired);
+  ASSERT_GE(r.thin_parts.attempts.size(), 2u);
+  EXPECT_EQ(r.thin_parts.attempts.front().levels, kLevels + 1);
+  EXPECT_FALSE(r.thin_parts.attempts.front().kept);
+  EXPECT_EQ(r.thin_parts.attempts.back().levels, kLevels);
+  EXPECT_TRUE(r.thin_parts.attempts.back().kept);
+  EXPECT_NE(r.raise_reason.find("restored the topology at " + std::to_string(kLevels)), std::string::npos) << r.raise_reason;
+}
+
+// When no level's repair succeeds, the result is the deepest level's mesh, as without the repair.
+TEST(ThinParts, WhenNoRepairSucceedsTheDeepestAttemptStays) {
+  const Membrane m = framed_membrane(0.1, 0.25);
+  MeshOptions o = options(true);
+  o.extra_levels = 1;
+  o.snap_factor = 0.1;  // no corner is this close to the membrane at either level
+  const MeshResult repaired = run_mesh_pipeline(m.input, o, {});
+  o.thin_part_repair = false;
+  const MeshResult plain = run_mesh_pipeline(m.input, o, {});
+  EXPECT_FALSE(interface_ok(repaired));
+  EXPECT_FALSE(repaired.thin_parts.repaired);
+  EXPECT_EQ(repaired.thin_parts.attempts.size(), 2u);  // walls at both levels
+  EXPECT_EQ(repaired.tolerance.levels, kLevels + 1);
+  EXPECT_EQ(repaired.tolerance.levels, plain.tolerance.levels);
+  EXPECT_EQ(repaired.mesh.hexes, plain.mesh.hexes);
+  EXPECT_EQ(repaired.mesh.vertices, plain.mesh.vertices);
+  ASSERT_EQ(repaired.interfaces.size(), 1u);
+  EXPECT_EQ(repaired.interfaces[0].euler, plain.interfaces[0].euler);
 }
 
 TEST(ThinParts, TheCliReportsTheSpotsAndTheRepair) {
