@@ -24,6 +24,7 @@
 #include "smooth/quality_optimisation.h"
 #include "subdivide/cell_tree.h"
 #include "subdivide/final_split.h"
+#include "subdivide/thin_parts.h"
 #include "subdivide/tolerance.h"
 #include "subdivide/vertex_classification.h"
 
@@ -40,6 +41,7 @@ struct MeshOptions {
   int extra_levels = 2;      // S38: how many levels deeper a run may go when two surfaces share a cell
   bool split_tunnels = false;  // S38 literal: go one level deeper while tunnel cells remain (costly)
   bool topology_raise = true;  // go one level deeper while an interface's topology differs from its surface's
+  bool thin_part_repair = true;  // then, at the deepest level, snap corners into parts thinner than a cell (thin_parts.h)
   double snap_factor = 1.0;  // corners within snap_factor * tolerance_rounded may be snapped (1: the BOUNDARY band)
   FeatureOptions features;  // S42-S45
   SmoothOptions smooth;      // S46-S57 (steps = 0: no smoothing)
@@ -70,12 +72,28 @@ struct RegionVolume {
   double exact = 0;     // exact volume of the input region (object minus its children; exterior: box minus objects)
 };
 
+// Parts thinner than a cell at the deepest level (thin_parts.h), and the snapping repairs tried.
+struct ThinRepairAttempt {
+  int levels = 0;               // of the lattice it was made on
+  bool walls = true;            // snapped into walls (else out into gaps)
+  int64_t snapped = 0;          // corners snapped
+  std::vector<int64_t> euler;   // per object: the Euler characteristic of the repaired interface
+  int64_t inverted_pieces = 0;
+  bool kept = false;            // every interface then had its surface's topology: this mesh is the result
+};
+struct ThinPartsResult : ThinParts {
+  bool diagnosed = false;  // I-IFACE failed at the deepest level, so the thin edges were looked for
+  std::vector<ThinRepairAttempt> attempts;  // in the order made (a failed deepest level first, see mesh_pipeline.cpp)
+  bool repaired = false;   // an attempt was kept
+};
+
 struct MeshResult {
   HexMesh mesh;
   RoundedTolerance tolerance;   // the levels actually used (requested + levels_raised)
   int levels_raised = 0;
   std::string raise_reason;  // why the last raise happened
   std::string raise_skipped;  // why a wanted raise did not happen (empty: none wanted, or it happened)
+  ThinPartsResult thin_parts;  // filled when an interface's topology still differed at the deepest level
   Box3 domain;
   std::vector<int> parent_region;  // per object
   CellTreeStats tree;

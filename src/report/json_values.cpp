@@ -14,6 +14,21 @@ nlohmann::json crease_distance_json(const MeshResult& result) {
   return {{"samples", d.samples}, {"mean", d.mean}, {"max", d.max}, {"mean_tau", tau > 0 ? d.mean / tau : 0.0},
           {"max_tau", tau > 0 ? d.max / tau : 0.0}, {"over_tau", d.over_tau}};
 }
+
+// Parts thinner than a cell (subdivide/thin_parts.h), present when I-IFACE failed at the deepest level.
+nlohmann::json thin_parts_json(const ThinPartsResult& t, int64_t snaps) {
+  nlohmann::json spots = nlohmann::json::array();
+  for (const ThinSpot& s : t.spots)
+    spots.push_back({{"object", s.object + 1}, {"kind", s.wall ? "wall" : "gap"}, {"at", vec(s.at)},
+                     {"width", s.width}, {"edges", s.edges}});
+  nlohmann::json attempts = nlohmann::json::array();
+  for (const ThinRepairAttempt& a : t.attempts)
+    attempts.push_back({{"levels", a.levels}, {"snapped_into", a.walls ? "walls" : "gaps"}, {"corners", a.snapped}, {"euler", a.euler},
+                        {"inverted_pieces", a.inverted_pieces}, {"kept", a.kept}});
+  // Here rather than in `subdivision`, so that runs without thin parts keep their reports (golden/).
+  return {{"edges", t.edges}, {"wall_edges", t.wall_edges}, {"leaf_edge", t.leaf_edge}, {"thin_part_snaps", snaps},
+          {"repair_attempts", attempts}, {"repaired", t.repaired}, {"spots", spots}};
+}
 }  // namespace
 
 nlohmann::json objects_json(const LoadedInput& input, const std::vector<std::string>& read_notes) {
@@ -95,6 +110,7 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
                            {"inverted_pieces", s.inverted_pieces},
                            {"inverted_piece_cases", s.inverted_piece_cases},
                            {"mc33_cases", s.cases}};
+  if (result.thin_parts.diagnosed) report["thin_parts"] = thin_parts_json(result.thin_parts, s.thin_part_snaps);
   report["quality"] = {{"inverted", result.inverted},
                        {"min_scaled_jacobian", result.min_scaled_jacobian},
                        {"mean_scaled_jacobian", result.mean_scaled_jacobian},
