@@ -11,7 +11,19 @@
 // and for which every hex around v keeps all 8 corner determinants positive (exact orient3d on the new doubles)
 // and a scaled Jacobian of at least min(its value before, min_quality); when no fraction passes, at least the
 // mesh's minimum before the fit. So no hex inverts, the mesh's minimum scaled Jacobian does not decrease, and v
-// only gets closer to its surface.
+// only gets closer to its surface (a group move's other interface vertices stay within max(tolerance, before)).
+//
+// Group moves (group_moves): a vertex still far after those passes moves with neighbours, by the same rule (the
+// largest fraction towards a target that brings it closer; every hex around a moved vertex positive, exact, with a
+// scaled Jacobian of at least min(before, min_quality), then at least the mesh's minimum before the fit), each
+// neighbour by a weight times v's displacement: each edge neighbour alone, the vertices of v's hexes of one
+// region, all of v's hexes, then two and three rings of hexes with weights falling linearly. A moved interface
+// neighbour must end within max(tolerance, its distance before) of its surface; feature vertices, box vertices and
+// hanging nodes with their masters are not carried. After each pass the local optimisation
+// (quality_optimisation.h) works on the hexes within two rings of the moved vertices. Why: a cut point whose
+// nearest surface lies across a part thinner than a cell (a thin-part snap: the part's one-cell piece sits around
+// the snapped corner, up to tau_r plus a clamped cut away from the part), or beside a hex flattened along a crease,
+// cannot move alone without inverting a hex (measured: spec/smoothing.md).
 //
 // Which vertices: interface vertices that are neither on the domain box nor hanging nodes or their masters.
 // Sequential in vertex order, `passes` times (a move can free a neighbour's): deterministic, independent of the
@@ -32,6 +44,7 @@ namespace hexref {
 struct DistanceFitOptions {
   int passes = 4;            // 0: off
   double min_quality = 0.3;  // the smoothing's quality floor (0: positivity only)
+  bool group_moves = true;   // then move each vertex still far together with neighbours (see above)
 };
 
 struct DistanceFitStats {
@@ -40,6 +53,7 @@ struct DistanceFitStats {
   int64_t far_after = 0;      // and after (those pinned by the rules above are counted too)
   int64_t moves_full = 0;     // moves onto the target (t = 1)
   int64_t moves_partial = 0;  // moves of a fraction t < 1
+  int64_t moves_group = 0;    // group moves (a far vertex with neighbours)
   double max_distance_before = 0, max_distance_after = 0;  // over interface vertices, to their own surface
 };
 

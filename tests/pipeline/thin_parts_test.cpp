@@ -204,5 +204,33 @@ TEST(ThinParts, TheCliReportsTheSpotsAndTheRepair) {
   EXPECT_NE(kept_hole.result.output.find("thinner than a cell"), std::string::npos) << kept_hole.result.output;
 }
 
+// The snapped corners are 0.45 leaf cells from the membrane and their cut points up to a clamped cut beyond them:
+// the membrane's one-cell piece lies up to 1.3 tau_r from it, and its interface vertices cannot move alone
+// towards it without inverting a hex of the piece (the skull's temporal walls at 8 levels). The distance fit's
+// group moves (smooth/distance_fit.h) carry the piece with them; the rest of the pipeline is the default one.
+TEST(ThinParts, TheDistanceFitCarriesTheSnappedPieceWithinTheTolerance) {
+  const Membrane m = framed_membrane(0.1);
+  MeshOptions o;
+  o.levels = kLevels;
+  o.extra_levels = 0;
+  o.distance_fit.group_moves = false;
+  const MeshResult alone = run_mesh_pipeline(m.input, o, {});
+  o.distance_fit.group_moves = true;
+  const MeshResult carried = run_mesh_pipeline(m.input, o, {});
+  ASSERT_TRUE(alone.thin_parts.repaired);
+  ASSERT_TRUE(carried.thin_parts.repaired);
+  const double tau = carried.tolerance.rounded;
+  EXPECT_GT(alone.max_distance_mesh_to_surface, tau);  // the mechanism: single-vertex moves leave them beyond
+  EXPECT_GT(alone.distance_fit.far_after, 0);
+  EXPECT_LE(carried.max_distance_mesh_to_surface, tau);
+  EXPECT_EQ(carried.distance_fit.far_after, 0);
+  EXPECT_GT(carried.distance_fit.moves_group, 0);
+  EXPECT_LE(carried.max_distance_surface_to_mesh, 2 * tau);
+  EXPECT_TRUE(carried.ok());  // every default invariant, no inverted hex
+  EXPECT_TRUE(interface_ok(carried));
+  EXPECT_GE(carried.min_scaled_jacobian, std::min(alone.min_scaled_jacobian, o.smooth.min_quality));
+}
+
 }  // namespace
 }  // namespace hexref
+

@@ -40,7 +40,9 @@ struct Fitted {
   double distance = 0;
 };
 
-Fitted fit(const std::string& name, int levels, double fraction_of_tau, double min_quality) {
+// group: with the group moves; then a moved vertex may be a volume vertex, and a moved interface vertex ends
+// closer or within the distance; without them every moved vertex is an interface vertex that got closer.
+Fitted fit(const std::string& name, int levels, double fraction_of_tau, double min_quality, bool group = false) {
   const PipelineInput in = input_of(name);
   MeshOptions o;
   o.levels = levels;
@@ -58,16 +60,21 @@ Fitted fit(const std::string& name, int levels, double fraction_of_tau, double m
   const SurfaceIndex surfaces(in.objects, in.nesting_depth, in.domain, levels + 1);
   DistanceFitOptions options;
   options.min_quality = min_quality;
+  options.group_moves = group;
   fit_interface_distance(f.after, in.domain, f.iface, {}, {}, surfaces, f.distance, options, f.stats);
   // Every vertex that moved is an interface vertex and is closer to its surface than before.
   for (size_t v = 0; v < f.after.vertices.size(); ++v) {
     if (f.after.vertices[v] == f.before.vertices[v]) continue;
     const int object = f.iface.vertex_object[v];
-    EXPECT_GE(object, 0) << "vertex " << v << " is not on the interface";
+    if (!group) EXPECT_GE(object, 0) << "vertex " << v << " is not on the interface";
     if (object < 0) continue;
     const Vec3 a = f.after.vertices[v], b = f.before.vertices[v];
-    EXPECT_LT(norm(a - project_onto_surface(surfaces, object, a)), norm(b - project_onto_surface(surfaces, object, b)))
-        << "vertex " << v;
+    const double after = norm(a - project_onto_surface(surfaces, object, a));
+    const double before = norm(b - project_onto_surface(surfaces, object, b));
+    if (group)
+      EXPECT_TRUE(after < before || after <= f.distance) << "vertex " << v;
+    else
+      EXPECT_LT(after, before) << "vertex " << v;
   }
   return f;
 }
@@ -90,10 +97,25 @@ TEST(DistanceFit, PositivityOnlyGateStillKeepsEveryHexPositive) {
   EXPECT_EQ(nonpositive_hexes(f.after), 0);
 }
 
+// The unsmoothed cut points of a level-4 mesh at 0.1 tau_r: many vertices cannot reach it alone (their hexes
+// would invert); moving neighbours with them brings more of them in, under the same gates.
+TEST(DistanceFit, GroupMovesBringInVerticesSingleMovesCannot) {
+  const Fitted alone = fit("two-ellipsoids", 4, 0.1, 0.3, false);
+  const Fitted carried = fit("two-ellipsoids", 4, 0.1, 0.3, true);
+  ASSERT_GT(alone.stats.far_after, 0);
+  EXPECT_EQ(alone.stats.moves_group, 0);
+  EXPECT_GT(carried.stats.moves_group, 0);
+  EXPECT_LT(carried.stats.far_after, alone.stats.far_after);
+  EXPECT_LE(carried.stats.max_distance_after, alone.stats.max_distance_after);
+  EXPECT_EQ(nonpositive_hexes(carried.after), 0);
+  EXPECT_GE(minimum_scaled_jacobian(carried.after), std::min(minimum_scaled_jacobian(carried.before), 0.3));
+  EXPECT_TRUE(check_hanging_nodes(carried.after, 1e-12).ok());
+}
+
 TEST(DistanceFit, NothingFarMeansNothingMoves) {
   const Fitted f = fit("icosphere", 4, 2.0, 0.3);
   EXPECT_EQ(f.stats.far_before, 0);
-  EXPECT_EQ(f.stats.moves_full + f.stats.moves_partial, 0);
+  EXPECT_EQ(f.stats.moves_full + f.stats.moves_partial + f.stats.moves_group, 0);
   EXPECT_TRUE(f.after.vertices == f.before.vertices);
 }
 
