@@ -152,7 +152,8 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
   const DistanceFitStats& fit = result.distance_fit;
   report["distance_fit"] = {{"passes_performed", fit.passes_performed}, {"far_before", fit.far_before},
                             {"far_after", fit.far_after}, {"moves_full", fit.moves_full},
-                            {"moves_partial", fit.moves_partial}, {"moves_group", fit.moves_group}, {"max_distance_before", fit.max_distance_before},
+                            {"moves_partial", fit.moves_partial}, {"moves_group", fit.moves_group},
+                            {"max_distance_before", fit.max_distance_before},
                             {"max_distance_after", fit.max_distance_after}};
   const CreaseFitStats& crease = result.crease_fit;
   report["crease_fit"] = {{"rounds_performed", crease.rounds_performed}, {"passes_performed", crease.passes_performed},

@@ -18,8 +18,8 @@ class DistanceFit {
   DistanceFit(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface, const std::vector<FeatureTag>& tags,
               const std::vector<FeatureCurves>& curves, const SurfaceIndex& surfaces, double tolerance,
               const DistanceFitOptions& options, DistanceFitStats& stats)
-      : m_(mesh), domain_(domain), iface_(iface), tags_(tags), curves_(curves), surfaces_(surfaces), tolerance_(tolerance),
-        options_(options), stats_(stats) {
+      : m_(mesh), domain_(domain), iface_(iface), tags_(tags), curves_(curves), surfaces_(surfaces),
+        tolerance_(tolerance), options_(options), stats_(stats) {
     build_vertex_hexes();
     pinned_ = pinned_vertices(m_, domain);
   }
@@ -39,6 +39,7 @@ class DistanceFit {
     stats_.far_after = static_cast<int64_t>(far_vertices(stats_.max_distance_after).size());
   }
 
+ private:
   void build_vertex_hexes() {
     Csr around = vertex_hexes(m_);
     start_ = std::move(around.start);
@@ -179,9 +180,9 @@ class DistanceFit {
 
   // The groups tried with v, in order: each carried edge neighbour alone (ascending id); the carried vertices of
   // v's hexes of one region (per region, ascending); all of v's hexes (the star moves as a whole, only its rim
-  // deforms); the star and, at half the displacement, the next ring of hexes (the deformation spread over two
-  // rims). A vertex whose nearest surface lies across a part thinner than a cell (a thin-part snap) needs the
-  // part's vertices to move with it.
+  // deforms); then 2 and 3 rings of hexes, ring k of n moving by 1 - k/n of v's displacement (the deformation
+  // spread over several rims). A vertex whose nearest surface lies across a part thinner than a cell (a thin-part
+  // snap) needs the part's vertices to move with it.
   std::vector<Group> groups(uint32_t v) const {
     std::vector<uint32_t> edge_neighbours, regions;
     for (uint32_t i = start_[v]; i < start_[v + 1]; ++i) {
