@@ -174,6 +174,26 @@ void repair_thin_parts(const PipelineInput& input, const CellTree& tree, const S
   }
 }
 
+// The levels per block of a hex scaffold: the fewest whose leaves are no longer than the cuboid's at `levels`
+// (the longest block side over 2^l at most the domain's longest side over 2^levels), so the rounded tolerance
+// keeps its meaning. Power-of-two comparisons: exact.
+int block_levels(const HexScaffold& scaffold, double longest, int levels) {
+  double extent = 0;
+  for (const Hex& h : scaffold.hexes) {
+    Vec3 lo = scaffold.points[h[0]], hi = lo;
+    for (uint32_t v : h)
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = std::min(lo[a], scaffold.points[v][a]);
+        hi[a] = std::max(hi[a], scaffold.points[v][a]);
+      }
+    for (int a = 0; a < 3; ++a) extent = std::max(extent, hi[a] - lo[a]);
+  }
+  const double leaf = std::ldexp(longest, -levels);
+  int l = 1;
+  while (l < Lattice::kMaxBlockLevels && std::ldexp(extent, -l) > leaf) ++l;
+  return l;
+}
+
 }  // namespace
 
 PipelineInput make_pipeline_input(const LoadedInput& input, const Box3& domain) {
@@ -223,10 +243,15 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
   for (int extra = 0;; ++extra) {
     const int attempt_levels = levels + extra;
     check_memory_estimate(estimate_resources(meshes, input.domain, attempt_levels, options.split), options.max_memory);
-    const Lattice lattice(input.domain, attempt_levels);
-    say("subdivision (" + std::to_string(attempt_levels) + " levels)");
-    const CellTree tree(lattice, options.split, [&](LatticeIndex lo, LatticeIndex hi) {
-      return surfaces.any_meets_box(Box3{lattice.point(lo), lattice.point(hi)});
+    const Lattice lattice =
+        input.scaffold ? Lattice(*input.scaffold, input.domain, block_levels(*input.scaffold, longest, attempt_levels))
+                       : Lattice(input.domain, attempt_levels);
+    result.scaffold_blocks = static_cast<int>(lattice.blocks());
+    result.block_levels = lattice.levels();
+    say("subdivision (" + std::to_string(attempt_levels) + " levels" +
+        (input.scaffold ? ", " + std::to_string(lattice.levels()) + " per scaffold block" : std::string()) + ")");
+    const CellTree tree(lattice, options.split, [&](uint32_t block, LatticeIndex lo, LatticeIndex hi) {
+      return surfaces.any_meets_box(lattice.cell_bounds(block, lo, hi));
     });
     result.tree = tree.stats();
     clock.lap("subdivision");

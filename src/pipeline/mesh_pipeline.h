@@ -5,6 +5,7 @@
 // Library code: no printing; progress goes to an optional callback.
 #pragma once
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,9 @@ struct PipelineInput {
   std::vector<int64_t> euler;           // per object, of the input surface
   std::vector<double> volume;           // per object, exact signed volume rounded to double
   Box3 domain;
+  // The blocks the subdivision starts from (S20-S21, e.g. the Voronoi scaffold rounded to doubles; conforming,
+  // positive, outer faces on the domain box). Null: the domain cuboid (S22).
+  std::shared_ptr<const HexScaffold> scaffold;
 };
 
 struct StageTiming {
@@ -91,6 +95,8 @@ struct MeshResult {
   HexMesh mesh;
   RoundedTolerance tolerance;   // the levels actually used (requested + levels_raised)
   int levels_raised = 0;
+  int scaffold_blocks = 1;      // the blocks subdivided (the cuboid: 1)
+  int block_levels = 0;         // the lattice levels per block (the cuboid: tolerance.levels)
   std::string raise_reason;  // why the last raise happened
   std::string raise_skipped;  // why a wanted raise did not happen (empty: none wanted, or it happened)
   ThinPartsResult thin_parts;  // filled when an interface's topology still differed at the deepest level

@@ -12,7 +12,11 @@ constexpr std::array<std::array<int, 3>, 8> kCornerOffset = {
 }  // namespace
 
 CellTree::CellTree(const Lattice& lattice, SplitMode mode, const BoxPredicate& meets_surface) : lattice_(lattice) {
-  cells_.push_back(Cell{});
+  for (uint32_t b = 0; b < lattice.blocks(); ++b) {  // roots first: cells_[b] is block b's root
+    Cell root;
+    root.block = b;
+    cells_.push_back(root);
+  }
   refine(meets_surface, mode);
   if (mode == SplitMode::Adaptive) balance();
   collect_leaves();
@@ -30,6 +34,7 @@ void CellTree::split(int32_t index) {
   cells_[index].first_child = static_cast<int32_t>(cells_.size());
   for (int octant = 0; octant < 8; ++octant) {
     Cell child;
+    child.block = parent.block;
     child.level = parent.level + 1;
     child.origin = {parent.origin.i + (octant & 1) * half, parent.origin.j + ((octant >> 1) & 1) * half,
                     parent.origin.k + ((octant >> 2) & 1) * half};
@@ -43,14 +48,14 @@ void CellTree::refine(const BoxPredicate& meets_surface, SplitMode mode) {
     check_cancelled();  // SIGINT, SIGTERM, --time-limit (core/cancel.h)
     Cell& c = cells_[index];
     const uint32_t s = size_of(c);
-    c.boundary = meets_surface(c.origin, {c.origin.i + s, c.origin.j + s, c.origin.k + s});
+    c.boundary = meets_surface(c.block, c.origin, {c.origin.i + s, c.origin.j + s, c.origin.k + s});
     if (c.level >= leaf_level()) continue;
     if (mode == SplitMode::Uniform || c.boundary) split(static_cast<int32_t>(index));
   }
 }
 
-int32_t CellTree::locate(LatticeIndex p) const {
-  int32_t index = 0;
+int32_t CellTree::locate(uint32_t block, LatticeIndex p) const {
+  int32_t index = static_cast<int32_t>(block);
   while (!cells_[index].is_leaf()) {
     const Cell& c = cells_[index];
     const uint32_t half = size_of(c) / 2;
@@ -59,6 +64,52 @@ int32_t CellTree::locate(LatticeIndex p) const {
     index = c.first_child + octant;
   }
   return index;
+}
+
+void CellTree::leaves_containing(uint32_t block, LatticeIndex p, std::vector<int32_t>& out) const {
+  out.clear();
+  std::vector<int32_t> stack{static_cast<int32_t>(block)};
+  while (!stack.empty()) {
+    const int32_t index = stack.back();
+    stack.pop_back();
+    const Cell& c = cells_[index];
+    if (c.is_leaf()) {
+      out.push_back(index);
+      continue;
+    }
+    const uint32_t half = size_of(c) / 2;
+    const uint32_t mid[3] = {c.origin.i + half, c.origin.j + half, c.origin.k + half}, q[3] = {p.i, p.j, p.k};
+    for (int octant = 0; octant < 8; ++octant) {
+      bool holds = true;  // the closed child box holds p
+      for (int a = 0; a < 3; ++a) holds &= ((octant >> a) & 1) ? q[a] >= mid[a] : q[a] <= mid[a];
+      if (holds) stack.push_back(c.first_child + octant);
+    }
+  }
+}
+
+// Across blocks the rule is checked at the leaf's corners on a shared block boundary: a leaf of another block
+// touching this one meets it in a face, edge or corner of the finer of the two (the blocks share that entity and
+// split it alike), which holds a corner of it.
+void CellTree::balance_across_blocks(const Cell& c) {
+  std::vector<BlockPoint> views;
+  std::vector<int32_t> around;
+  for (int k = 0; k < 8; ++k) {
+    const LatticeIndex p = corner(c, k);
+    if (!lattice_.on_shared_boundary(c.block, p)) continue;
+    lattice_.representations(c.block, p, views);
+    for (size_t v = 1; v < views.size(); ++v)
+      for (bool split_one = true; split_one;) {
+        split_one = false;
+        leaves_containing(views[v].block, views[v].p, around);
+        for (int32_t leaf : around)
+          if (cells_[leaf].level + 1 < c.level) {
+            split(leaf);
+            ++stats_.balance_splits;
+            split_one = true;
+            break;  // the leaves around changed
+          }
+      }
+  }
 }
 
 // 2:1 rule: a leaf at level l must not touch (by face, edge or corner) a leaf coarser than l-1.
@@ -78,13 +129,14 @@ void CellTree::balance() {
             // A lattice point strictly inside the neighbour region of the same size.
             const int64_t pi = c.origin.i + dx * s + s / 2, pj = c.origin.j + dy * s + s / 2,
                           pk = c.origin.k + dz * s + s / 2;
-            if (pi < 0 || pj < 0 || pk < 0 || pi >= n || pj >= n || pk >= n) continue;
+            if (pi < 0 || pj < 0 || pk < 0 || pi >= n || pj >= n || pk >= n) continue;  // another block, or none
             const LatticeIndex p{uint32_t(pi), uint32_t(pj), uint32_t(pk)};
-            for (int32_t leaf = locate(p); cells_[leaf].level < level - 1; leaf = locate(p)) {
+            for (int32_t leaf = locate(c.block, p); cells_[leaf].level < level - 1; leaf = locate(c.block, p)) {
               split(leaf);
               ++stats_.balance_splits;
             }
           }
+      if (lattice_.multi_block()) balance_across_blocks(c);
     }
   }
 }
@@ -92,7 +144,8 @@ void CellTree::balance() {
 void CellTree::collect_leaves() {
   leaves_.clear();
   stats_ = CellTreeStats{0, 0, 0, stats_.balance_splits, std::vector<int64_t>(lattice_.levels(), 0)};
-  std::vector<int32_t> stack{0};
+  std::vector<int32_t> stack;
+  for (uint32_t b = lattice_.blocks(); b-- > 0;) stack.push_back(static_cast<int32_t>(b));
   while (!stack.empty()) {
     const int32_t index = stack.back();
     stack.pop_back();

@@ -1,11 +1,13 @@
 // Paper steps S29, S32, S33, S40: the hierarchical cell tree of recursive tri-linear splitting, started from
-// the domain cuboid (S22). A cell at tree level l spans 2^(levels-l) lattice units per axis.
+// the scaffold: one root per block (the domain cuboid, S22, or the hexes of a hex scaffold, S20-S21; lattice.h).
+// A cell at tree level l spans 2^(levels-l) lattice units per axis of its block.
 //
 // Splitting stops one level above the element level: the last split is the final midpoint split of
 // mesh_builder, whose topology comes from the boundary-cell case table (S37).
 // Adaptive mode splits only boundary cells (S29: the closed cell meets a triangle, decided exactly) and then
 // restores the 2:1 rule across faces, edges and corners (beyond the paper: it keeps every hanging node a
-// plain edge midpoint or face centre). Uniform mode splits every cell.
+// plain edge midpoint or face centre), across block boundaries too (through the blocks' shared entities).
+// Uniform mode splits every cell.
 // Arithmetic: decisions by the exact triangle-box test of the surface index; lattice integers otherwise.
 #pragma once
 #include <cstdint>
@@ -19,9 +21,10 @@ namespace hexref {
 enum class SplitMode { Adaptive, Uniform };
 
 struct Cell {
-  LatticeIndex origin;       // lattice coordinates of corner 0
-  uint8_t level = 0;
+  LatticeIndex origin;       // lattice coordinates of corner 0 in its block
+  uint32_t block = 0;        // the scaffold block (root) it lies in
   int32_t first_child = -1;  // children are first_child .. first_child+7, octant order (x fastest)
+  uint8_t level = 0;
   bool boundary = false;     // S29: the closed cell meets the surface (set on the cells the split visited)
   bool is_leaf() const { return first_child < 0; }
 };
@@ -33,25 +36,31 @@ struct CellTreeStats {
 
 class CellTree {
  public:
-  // meets_surface(lo, hi) decides S29 for the closed box of lattice points lo..hi.
-  using BoxPredicate = std::function<bool(LatticeIndex lo, LatticeIndex hi)>;
+  // meets_surface(block, lo, hi) decides S29 for the closed cell of lattice points lo..hi of `block`.
+  using BoxPredicate = std::function<bool(uint32_t block, LatticeIndex lo, LatticeIndex hi)>;
 
   CellTree(const Lattice& lattice, SplitMode mode, const BoxPredicate& meets_surface);
 
   const Lattice& lattice() const { return lattice_; }
   int leaf_level() const { return lattice_.levels() - 1; }  // deepest tree level
   const std::vector<Cell>& cells() const { return cells_; }
-  const std::vector<int32_t>& leaves() const { return leaves_; }  // deterministic order (depth-first, octant order)
+  const std::vector<int32_t>& leaves() const { return leaves_; }  // deterministic: block order, depth-first, octant order
   uint32_t size_of(const Cell& c) const { return 1u << (lattice_.levels() - c.level); }
   LatticeIndex corner(const Cell& c, int vtk_corner) const;
-  // The leaf containing lattice point p (points on shared faces go to the cell with the larger origin).
-  int32_t locate(LatticeIndex p) const;
+  uint64_t corner_key(const Cell& c, int vtk_corner) const { return lattice_.key(c.block, corner(c, vtk_corner)); }
+  Vec3 corner_point(const Cell& c, int vtk_corner) const { return lattice_.point(c.block, corner(c, vtk_corner)); }
+  // The leaf of `block` containing lattice point p (points on shared faces go to the cell with the larger origin).
+  int32_t locate(uint32_t block, LatticeIndex p) const;
+  int32_t locate(LatticeIndex p) const { return locate(0, p); }
+  // Every leaf of `block` whose closed cell holds p.
+  void leaves_containing(uint32_t block, LatticeIndex p, std::vector<int32_t>& out) const;
   const CellTreeStats& stats() const { return stats_; }
 
  private:
   void split(int32_t cell);
   void refine(const BoxPredicate& meets_surface, SplitMode mode);
   void balance();
+  void balance_across_blocks(const Cell& c);
   void collect_leaves();
 
   Lattice lattice_;

@@ -95,13 +95,13 @@ class MeshAssembler {
   }
 
  private:
-  uint32_t lattice_vertex(LatticeIndex p) {
-    auto [id, fresh] = lattice_ids_.try_emplace(Lattice::key(p), 0);
-    if (fresh) *id = add_vertex(lattice_.point(p));
+  uint32_t lattice_vertex(uint32_t block, LatticeIndex p) {
+    auto [id, fresh] = lattice_ids_.try_emplace(lattice_.key(block, p), 0);
+    if (fresh) *id = add_vertex(lattice_.point(block, p));
     return *id;
   }
-  bool has_lattice_vertex(LatticeIndex p, uint32_t& id) const {
-    const uint32_t* found = lattice_ids_.find(Lattice::key(p));
+  bool has_lattice_vertex(uint32_t block, LatticeIndex p, uint32_t& id) const {
+    const uint32_t* found = lattice_ids_.find(lattice_.key(block, p));
     if (!found) return false;
     id = *found;
     return true;
@@ -132,7 +132,7 @@ class MeshAssembler {
     std::array<int, 8> region;
     for (int c = 0; c < 8; ++c) {
       corner[c] = tree_.corner(cell, c);
-      region[c] = region_at(corner[c]);
+      region[c] = region_at(lattice_.key(cell.block, corner[c]));
     }
     const bool one_region = std::all_of(region.begin(), region.end(), [&](int r) { return r == region[0]; });
     if (one_region) {
@@ -146,38 +146,43 @@ class MeshAssembler {
   }
 
   // The region of a leaf corner: its exact region, unless snapped across the surface (see snap_corner).
-  int region_at(LatticeIndex p) const {
-    if (snapped_.size() == 0) return corners_.at(p).region;
-    const int32_t* s = snapped_.find(Lattice::key(p));
-    return s ? *s : corners_.at(p).region;
+  int region_at(uint64_t key) const {
+    if (snapped_.size() == 0) return corners_.at(key).region;
+    const int32_t* s = snapped_.find(key);
+    return s ? *s : corners_.at(key).region;
   }
+  int region_at(const BlockPoint& p) const { return region_at(lattice_.key(p.block, p.p)); }
 
   // A BOUNDARY corner (within the band of the surface) may lie on either side (S38: B vertices can carry either
   // sign). Snapping one corner of a face that would make a bridge in both its cells removes the ambiguity.
   // Only corners whose every cell is a leaf at the leaf level are snapped, so that no coarse cell ever
-  // becomes a cut cell and every new cut face has a neighbour of the same level.
+  // becomes a cut cell and every new cut face has a neighbour of the same level. On a hex scaffold, corners on a
+  // boundary shared by blocks are not snapped (their neighbourhood is not one block's lattice box).
   enum class SnapRule { Any, Simple, JoinsOnce };
-  bool snap_corner(LatticeIndex p, int inner, int outer, SnapRule rule) {
-    const CornerData& d = corners_.at(p);
-    if (!(d.distance <= options_.snap_band) || snapped_.find(Lattice::key(p)) != nullptr) return false;  // once per corner
+  bool snap_corner(const BlockPoint& bp, int inner, int outer, SnapRule rule) {
+    const LatticeIndex p = bp.p;
+    const uint64_t key = lattice_.key(bp.block, p);
+    const CornerData& d = corners_.at(key);
+    if (!(d.distance <= options_.snap_band) || snapped_.find(key) != nullptr) return false;  // once per corner
+    if (lattice_.on_shared_boundary(bp.block, p)) return false;
     const uint32_t n = lattice_.n();
     for (int o = 0; o < 8; ++o) {
       const int64_t qi = int64_t(p.i) - ((o & 1) ? 0 : 1), qj = int64_t(p.j) - ((o & 2) ? 0 : 1),
                     qk = int64_t(p.k) - ((o & 4) ? 0 : 1);
       if (qi < 0 || qj < 0 || qk < 0 || qi >= n || qj >= n || qk >= n) continue;
-      const Cell& c = tree_.cells()[tree_.locate({uint32_t(qi), uint32_t(qj), uint32_t(qk)})];
+      const Cell& c = tree_.cells()[tree_.locate(bp.block, {uint32_t(qi), uint32_t(qj), uint32_t(qk)})];
       if (c.level != tree_.leaf_level()) return false;
       // Every cell around must stay a two-region cell of the same surface.
       for (int k = 0; k < 8; ++k) {
-        const int r = region_at(tree_.corner(c, k));
+        const int r = region_at(tree_.corner_key(c, k));
         if (r != inner && r != outer) return false;
       }
     }
-    const int now = region_at(p);
+    const int now = region_at(key);
     if (now != inner && now != outer) return false;
-    if (rule == SnapRule::Simple && !simple_point(p, now)) return false;
-    if (rule == SnapRule::JoinsOnce && !joins_once(p, now == inner ? outer : inner)) return false;
-    snapped_[Lattice::key(p)] = now == inner ? outer : inner;
+    if (rule == SnapRule::Simple && !simple_point(bp, now)) return false;
+    if (rule == SnapRule::JoinsOnce && !joins_once(bp, now == inner ? outer : inner)) return false;
+    snapped_[key] = now == inner ? outer : inner;
     ++stats_.snapped_corners;
     return true;
   }
@@ -198,13 +203,15 @@ class MeshAssembler {
       for (const ThinEdge& e : *options_.thin_edges) {
         if (region_at(e.a) != region_at(e.b)) continue;  // a corner is in the part already
         const int inner = e.object + 1, outer = surfaces_.parent_region(inner);
-        auto snap = [&](LatticeIndex p) {
-          if (thin_forbidden_.find(Lattice::key(p))) return false;
+        auto snap = [&](const BlockPoint& p) {
+          const uint64_t key = lattice_.key(p.block, p.p);
+          if (thin_forbidden_.find(key)) return false;
           if (!snap_corner(p, inner, outer, SnapRule::JoinsOnce)) return false;
-          thin_snapped_.try_emplace(Lattice::key(p), 1);
+          thin_snapped_.try_emplace(key, 1);
           return true;
         };
-        const bool a_first = corners_.at(e.a).distance <= corners_.at(e.b).distance;
+        const bool a_first = corners_.at(lattice_.key(e.a.block, e.a.p)).distance <=
+                             corners_.at(lattice_.key(e.b.block, e.b.p)).distance;
         changed |= snap(a_first ? e.a : e.b) || snap(a_first ? e.b : e.a);
       }
     }
@@ -229,7 +236,8 @@ class MeshAssembler {
 
   // The 3x3x3 block of leaf corners around p (index (dx+1) + 3 (dy+1) + 9 (dz+1)) that lie in `region`; a point
   // outside the domain counts as not in it.
-  std::array<bool, 27> block_in(LatticeIndex p, int region) const {
+  std::array<bool, 27> block_in(const BlockPoint& bp, int region) const {
+    const LatticeIndex p = bp.p;
     const int64_t s = int64_t(1) << (lattice_.levels() - tree_.leaf_level());
     std::array<bool, 27> in{};
     for (int dz = -1; dz <= 1; ++dz)
@@ -239,13 +247,13 @@ class MeshAssembler {
           const int id = (dx + 1) + 3 * (dy + 1) + 9 * (dz + 1);
           if (q[0] < 0 || q[1] < 0 || q[2] < 0 || q[0] > lattice_.n() || q[1] > lattice_.n() || q[2] > lattice_.n())
             continue;  // outside the domain: the exterior side
-          in[id] = region_at({uint32_t(q[0]), uint32_t(q[1]), uint32_t(q[2])}) == region;
+          in[id] = region_at(lattice_.key(bp.block, {uint32_t(q[0]), uint32_t(q[1]), uint32_t(q[2])})) == region;
         }
     return in;
   }
 
   // p joins one 26-component of `target` around it and touches it through a face: T26 = 1, T6 >= 1.
-  bool joins_once(LatticeIndex p, int target) const {
+  bool joins_once(const BlockPoint& p, int target) const {
     const std::array<bool, 27> in = block_in(p, target);
     return components_around(in, false, false) == 1 && components_around(in18(in), true, true) >= 1;
   }
@@ -254,7 +262,7 @@ class MeshAssembler {
   // is a simple point. The cut cells' face decisions follow neither fixed adjacency pair, so p must be simple for
   // (26, 6) and for (6, 26), judged on its 26 neighbours one leaf cell away (all leaf corners: checked by the
   // caller). Without this test a snap could close a torus's hole (found by a property campaign).
-  bool simple_point(LatticeIndex p, int region) const {
+  bool simple_point(const BlockPoint& p, int region) const {
     const std::array<bool, 27> in = block_in(p, region);
     std::array<bool, 27> out;
     for (int i = 0; i < 27; ++i) out[i] = !in[i];
@@ -317,31 +325,42 @@ class MeshAssembler {
     return components_around(x, false, false) == 1 && components_around(in18(background), true, true) == 1;
   }
 
-  // A cube face of a leaf, keyed by its smallest lattice corner and its normal axis (shared by both cells).
-  static Key2 face_key(const std::array<LatticeIndex, 8>& corner, int f) {
-    uint64_t lo = ~uint64_t(0);
-    for (int i = 0; i < 4; ++i) lo = std::min(lo, Lattice::key(corner[kHexFaces[f][i]]));
-    return {lo, uint64_t(f / 2 == 0 ? 2 : (f == 3 || f == 5 ? 0 : 1))};
+  // A face of a leaf, keyed by its smallest corner key and the key of the corner opposite it: the same from both
+  // cells, also across blocks (two distinct leaf faces never share a diagonal).
+  static Key2 face_key(const std::array<uint64_t, 8>& key, int f) {
+    int lo = 0;
+    for (int i = 1; i < 4; ++i)
+      if (key[kHexFaces[f][i]] < key[kHexFaces[f][lo]]) lo = i;
+    return {key[kHexFaces[f][lo]], key[kHexFaces[f][(lo + 2) % 4]]};
+  }
+  std::array<uint64_t, 8> corner_keys(uint32_t block, const std::array<LatticeIndex, 8>& corner) const {
+    std::array<uint64_t, 8> key;
+    for (int c = 0; c < 8; ++c) key[c] = lattice_.key(block, corner[c]);
+    return key;
   }
 
   struct CutCellInfo {
     int inner = 0, outer = 0;
+    uint32_t block = 0;
     std::array<LatticeIndex, 8> corner;
+    std::array<uint64_t, 8> key;
     std::array<bool, 8> inside;
     std::array<double, 8> value;
   };
 
   bool cut_cell_info(const Cell& cell, CutCellInfo& info) {
     std::array<int, 8> region;
+    info.block = cell.block;
     for (int c = 0; c < 8; ++c) {
       info.corner[c] = tree_.corner(cell, c);
-      region[c] = region_at(info.corner[c]);
+      info.key[c] = lattice_.key(cell.block, info.corner[c]);
+      region[c] = region_at(info.key[c]);
     }
     if (std::all_of(region.begin(), region.end(), [&](int r) { return r == region[0]; })) return false;
     separating_object(cell, region, info.inner, info.outer);
     for (int c = 0; c < 8; ++c) {
       info.inside[c] = region[c] == info.inner;
-      info.value[c] = corners_.at(info.corner[c]).distance;
+      info.value[c] = corners_.at(info.key[c]).distance;
     }
     return true;
   }
@@ -384,7 +403,7 @@ class MeshAssembler {
       const std::array<int8_t, 6> d = decide_faces(info.inside, info.value);
       for (int f = 0; f < 6; ++f) {
         if (d[f] < 0) continue;
-        const auto key = face_key(info.corner, f);
+        const auto key = face_key(info.key, f);
         face_decision_.try_emplace(key, d[f]);
         add_user(key, static_cast<int>(cells.size()), f);
       }
@@ -393,7 +412,7 @@ class MeshAssembler {
     auto decisions_of = [&](const CutCellInfo& c) {
       std::array<int8_t, 6> d;
       for (int f = 0; f < 6; ++f) {
-        const int8_t* found = face_decision_.find(face_key(c.corner, f));
+        const int8_t* found = face_decision_.find(face_key(c.key, f));
         d[f] = found ? *found : int8_t(-1);
       }
       return d;
@@ -404,7 +423,7 @@ class MeshAssembler {
         const std::array<int8_t, 6> d = decisions_of(cells[i]);
         for (int f = 0; f < 6; ++f) {
           if (!face_makes_bridge(cells[i].inside, d, f)) continue;
-          const auto key = face_key(cells[i].corner, f);
+          const auto key = face_key(cells[i].key, f);
           const int8_t flipped = d[f] == 1 ? 0 : 1;
           bool allowed = true;
           for (uint32_t u = users.find(key)->first; u != UINT32_MAX; u = uses[u].next) {
@@ -429,20 +448,20 @@ class MeshAssembler {
       for (int f = 0; f < 6; ++f) {
         if (!face_makes_bridge(c.inside, d, f)) continue;
         ++stats_.bridges_kept;
-        for (int i = 0; i < 4; ++i) kept_bridge_corners_.push_back(Lattice::key(c.corner[kHexFaces[f][i]]));
+        for (int i = 0; i < 4; ++i) kept_bridge_corners_.push_back(c.key[kHexFaces[f][i]]);
         if (!snap) continue;
         // Snap the face corner nearest to the surface that may be snapped.
         std::array<int, 4> order;
         for (int i = 0; i < 4; ++i) order[i] = kHexFaces[f][i];
         std::sort(order.begin(), order.end(), [&](int a, int b) {
-          const double da = corners_.at(c.corner[a]).distance, db = corners_.at(c.corner[b]).distance;
+          const double da = corners_.at(c.key[a]).distance, db = corners_.at(c.key[b]).distance;
           return da != db ? da < db : a < b;
         });
         // A topology-preserving (simple) corner first; only when none is, any: an inverted hex is worse than a
         // changed interface, which I-IFACE reports.
         for (const SnapRule rule : {SnapRule::Simple, SnapRule::Any}) {
           for (int k : order)
-            if (snap_corner(c.corner[k], c.inner, c.outer, rule)) {
+            if (snap_corner({c.block, c.corner[k]}, c.inner, c.outer, rule)) {
               snapped = true;
               break;
             }
@@ -465,8 +484,11 @@ class MeshAssembler {
           const int64_t d[3] = {dx, dy, dz}, o[3] = {cell.origin.i, cell.origin.j, cell.origin.k};
           int64_t q[3];
           for (int a = 0; a < 3; ++a) q[a] = d[a] < 0 ? o[a] - 1 : d[a] == 0 ? o[a] + s / 2 : o[a] + s;
-          if (q[0] < 0 || q[1] < 0 || q[2] < 0 || q[0] >= n || q[1] >= n || q[2] >= n) continue;
-          const Cell& c = tree_.cells()[tree_.locate({uint32_t(q[0]), uint32_t(q[1]), uint32_t(q[2])})];
+          if (q[0] < 0 || q[1] < 0 || q[2] < 0 || q[0] >= n || q[1] >= n || q[2] >= n) {
+            if (lattice_.multi_block()) return false;  // another block's cell (or none): not merged
+            continue;
+          }
+          const Cell& c = tree_.cells()[tree_.locate(cell.block, {uint32_t(q[0]), uint32_t(q[1]), uint32_t(q[2])})];
           if (c.level != cell.level) return false;
         }
     return true;
@@ -475,8 +497,8 @@ class MeshAssembler {
   void keep_whole(const Cell& cell, const std::array<LatticeIndex, 8>& corner, int region) {
     ++stats_.merged_cells;
     Hex hex;
-    for (int c = 0; c < 8; ++c) hex[c] = lattice_vertex(corner[c]);
-    lattice_boxes_.push_back({cell.origin, tree_.size_of(cell)});
+    for (int c = 0; c < 8; ++c) hex[c] = lattice_vertex(cell.block, corner[c]);
+    lattice_boxes_.push_back({cell.block, cell.origin, tree_.size_of(cell)});
     add_hex(hex, region, cell.level);
   }
 
@@ -495,10 +517,11 @@ class MeshAssembler {
         // The 27 points of the split, each looked up once; the first use still decides the creation order.
         const int a = (octant & 1) + off[c][0], b = ((octant >> 1) & 1) + off[c][1], d = ((octant >> 2) & 1) + off[c][2];
         uint32_t& id = point[(d * 3 + b) * 3 + a];
-        if (id == UINT32_MAX) id = lattice_vertex({cell.origin.i + a * h, cell.origin.j + b * h, cell.origin.k + d * h});
+        if (id == UINT32_MAX)
+          id = lattice_vertex(cell.block, {cell.origin.i + a * h, cell.origin.j + b * h, cell.origin.k + d * h});
         hex[c] = id;
       }
-      lattice_boxes_.push_back({o, h});
+      lattice_boxes_.push_back({cell.block, o, h});
       add_hex(hex, region, cell.level + 1);
     }
   }
@@ -516,19 +539,19 @@ class MeshAssembler {
       if (surfaces_.parent_region(b) == a) { inner = b; outer = a; return b - 1; }
     }
     ++stats_.multi_surface_cells;
-    const Vec3 p = lattice_.point(cell.origin);
+    const Vec3 p = tree_.corner_point(cell, 0);
     throw SurfacesTooClose(ErrorKind::InvariantViolated,
                 "two surfaces pass through one cell near (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ", " +
                     std::to_string(p.z) + "): the objects are closer than the tolerance resolves; use a smaller "
                     "--tolerance or more --levels");
   }
 
-  uint32_t cut_point(int object, LatticeIndex a, LatticeIndex b, double da, double db) {
-    uint64_t ka = Lattice::key(a), kb = Lattice::key(b);
+  uint32_t cut_point(int object, uint32_t block, LatticeIndex a, LatticeIndex b, double da, double db) {
+    uint64_t ka = lattice_.key(block, a), kb = lattice_.key(block, b);
     if (ka > kb) { std::swap(ka, kb); std::swap(a, b); std::swap(da, db); }
     auto [id, fresh] = edge_ids_.try_emplace({ka, kb}, 0);
     if (!fresh) return *id;
-    const Vec3 pa = lattice_.point(a), pb = lattice_.point(b);
+    const Vec3 pa = lattice_.point(block, a), pb = lattice_.point(block, b);
     const std::vector<double> t = surfaces_.crossings(object, pa, pb);
     double s = t.empty() ? da / (da + db) : t[t.size() / 2];
     if (!(s == s)) s = 0.5;
@@ -582,13 +605,14 @@ class MeshAssembler {
     const int object = separating_object(cell, region, inner, outer);
     std::array<bool, 8> inside;
     std::array<double, 8> value;
+    const std::array<uint64_t, 8> key = corner_keys(cell.block, corner);
     for (int c = 0; c < 8; ++c) {
       inside[c] = region[c] == inner;
-      value[c] = corners_.at(corner[c]).distance;
+      value[c] = corners_.at(key[c]).distance;
     }
     std::array<int8_t, 6> joined;
     for (int f = 0; f < 6; ++f) {
-      const int8_t* found = face_decision_.find(face_key(corner, f));
+      const int8_t* found = face_decision_.find(face_key(key, f));
       joined[f] = found ? *found : int8_t(-1);
     }
     const CellCut cut = cut_boundary_cell(inside, value, joined);
@@ -600,13 +624,13 @@ class MeshAssembler {
     std::array<uint32_t, 20> local{};
     std::array<bool, 8> corner_is_lattice{};
     for (int c = 0; c < 8; ++c) {
-      local[c] = lattice_vertex(corner[c]);
+      local[c] = lattice_vertex(cell.block, corner[c]);
       corner_is_lattice[c] = true;
     }
     for (int e = 0; e < 12; ++e)
       if (cut.edge_cut[e]) {
         const int a = kHexEdges[e][0], b = kHexEdges[e][1];
-        local[8 + e] = cut_point(object, corner[a], corner[b], value[a], value[b]);
+        local[8 + e] = cut_point(object, cell.block, corner[a], corner[b], value[a], value[b]);
       }
     for (const CellPiece& piece : cut.pieces) {
       ++stats_.pieces;
@@ -634,13 +658,13 @@ class MeshAssembler {
     DerivedPoints points;
     points.edge_point = [&](uint32_t a, uint32_t b) {
       const int ca = corner_of(a), cb = corner_of(b);
-      if (ca >= 0 && cb >= 0) return lattice_vertex(lattice_mid(corner[ca], corner[cb]));  // an uncut cube edge
+      if (ca >= 0 && cb >= 0) return lattice_vertex(cell.block, lattice_mid(corner[ca], corner[cb]));  // an uncut cube edge
       return derived_edge_point(a, b);
     };
     points.face_point = [&](size_t f) {
       const auto& face = piece.faces[f];
       if (piece.face_cube_face[f] >= 0 && face.size() == 4 && std::all_of(face.begin(), face.end(), [](int v) { return v < 8; }))
-        return lattice_vertex(lattice_mid(corner[face[0]], corner[face[2]]));  // an uncut cube face
+        return lattice_vertex(cell.block, lattice_mid(corner[face[0]], corner[face[2]]));  // an uncut cube face
       return derived_face_point(poly.faces[f]);
     };
     points.centre = add_vertex(average(all));
@@ -662,8 +686,9 @@ class MeshAssembler {
   void find_hanging_nodes() {
     std::vector<HangingNode> found;  // then sorted by vertex, keeping the first found per vertex
     for (const auto& box : lattice_boxes_) {
-      const auto o = box.first;  // not a structured binding: clang 14 cannot capture one in the lambda below
-      const auto h = box.second;
+      const uint32_t block = box.block;
+      const LatticeIndex o = box.origin;
+      const uint32_t h = box.size;
       if (h < 2) continue;
       const uint32_t m = h / 2;
       for (int axis = 0; axis < 3; ++axis)
@@ -678,13 +703,13 @@ class MeshAssembler {
           };
           const std::array<LatticeIndex, 4> fc = {at(0, 0), at(h, 0), at(h, h), at(0, h)};
           uint32_t id;
-          if (has_lattice_vertex(at(m, m), id))
-            found.push_back(HangingNode{id, 4, {lattice_vertex(fc[0]), lattice_vertex(fc[1]), lattice_vertex(fc[2]),
-                                                  lattice_vertex(fc[3])}});
+          if (has_lattice_vertex(block, at(m, m), id))
+            found.push_back(HangingNode{id, 4, {lattice_vertex(block, fc[0]), lattice_vertex(block, fc[1]),
+                                                  lattice_vertex(block, fc[2]), lattice_vertex(block, fc[3])}});
           for (int e = 0; e < 4; ++e) {
             const LatticeIndex a = fc[e], b = fc[(e + 1) % 4];
-            if (has_lattice_vertex({(a.i + b.i) / 2, (a.j + b.j) / 2, (a.k + b.k) / 2}, id))
-              found.push_back(HangingNode{id, 2, {lattice_vertex(a), lattice_vertex(b), 0, 0}});
+            if (has_lattice_vertex(block, {(a.i + b.i) / 2, (a.j + b.j) / 2, (a.k + b.k) / 2}, id))
+              found.push_back(HangingNode{id, 2, {lattice_vertex(block, a), lattice_vertex(block, b), 0, 0}});
           }
         }
     }
@@ -707,7 +732,12 @@ class MeshAssembler {
   FlatMap<Quad4, uint32_t, Quad4Hash> derived_quads_{kNoQuad};                    // faces of <= 4 ids
   FlatMap<SmallFace, uint32_t, SmallFaceHash> derived_faces_{SmallFace{{}, UINT32_MAX}};  // 5 to kMax ids
   std::unordered_map<std::vector<uint32_t>, uint32_t, VectorHash> derived_faces_large_;
-  std::vector<std::pair<LatticeIndex, uint32_t>> lattice_boxes_;
+  struct LatticeBox {
+    uint32_t block;
+    LatticeIndex origin;
+    uint32_t size;
+  };
+  std::vector<LatticeBox> lattice_boxes_;  // the hexes made whole from lattice points (where hanging nodes may sit)
   FlatMap<Key2, int8_t, HashPair64> face_decision_{{kNoKey, kNoKey}};
   FlatMap<uint64_t, int32_t, Hash64> snapped_{kNoKey};  // lattice key -> region after snapping
   FlatMap<uint64_t, uint8_t, Hash64> thin_snapped_{kNoKey};   // corners the thin-part repair snapped

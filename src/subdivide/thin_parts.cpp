@@ -47,24 +47,24 @@ std::vector<ThinEdge> find_thin_edges(const CellTree& tree, const SurfaceIndex& 
     const Cell& cell = tree.cells()[leaf];
     if (!cell.boundary || cell.level != tree.leaf_level()) continue;
     for (const auto& e : kHexEdges) {
-      uint64_t a = Lattice::key(tree.corner(cell, e[0])), b = Lattice::key(tree.corner(cell, e[1]));
+      uint64_t a = tree.corner_key(cell, e[0]), b = tree.corner_key(cell, e[1]);
       if (a > b) std::swap(a, b);
       keys.push_back({a, b});
     }
   }
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-  auto index = [](uint64_t k) { return LatticeIndex{uint32_t(k >> 42), uint32_t((k >> 21) & 0x1fffff), uint32_t(k & 0x1fffff)}; };
+  auto view = [&](uint64_t k) { return corners.points[*corners.index.find(k)]; };
   const Lattice& lattice = tree.lattice();
   std::vector<ThinEdge> found(keys.size());
   std::vector<uint8_t> thin(keys.size(), 0);
   parallel_for(IndexRange(0, keys.size(), 512), [&](const IndexRange& r) {
     check_cancelled();
     for (size_t i = r.begin(); i != r.end(); ++i) {
-      const LatticeIndex a = index(keys[i].first), b = index(keys[i].second);
-      const int region = corners.at(a).region;
-      if (corners.at(b).region != region) continue;
-      const Vec3 pa = lattice.point(a), pb = lattice.point(b);
+      const BlockPoint a = view(keys[i].first), b = view(keys[i].second);
+      const int region = corners.at(keys[i].first).region;
+      if (corners.at(keys[i].second).region != region) continue;
+      const Vec3 pa = lattice.point(a.block, a.p), pb = lattice.point(b.block, b.p);
       // The narrowest part over all objects crossing the edge.
       for (int k = 0; k < surfaces.objects(); ++k) {
         double t0 = 0, t1 = 0;
@@ -87,7 +87,7 @@ ThinParts summarize_thin_parts(const std::vector<ThinEdge>& edges, const Lattice
   ThinParts parts;
   parts.edges = static_cast<int64_t>(edges.size());
   for (const ThinEdge& e : edges) parts.wall_edges += e.wall;
-  const Vec3 cell = (double(1u << (lattice.levels() - leaf_level)) / lattice.n()) * lattice.domain().size();
+  const Vec3 cell = (double(1u << (lattice.levels() - leaf_level)) / lattice.n()) * lattice.block_extent();
   parts.leaf_edge = std::max(cell.x, std::max(cell.y, cell.z));
   std::vector<size_t> order(edges.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;

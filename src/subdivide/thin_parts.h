@@ -18,7 +18,7 @@
 namespace hexref {
 
 struct ThinEdge {
-  LatticeIndex a, b;  // the leaf edge, Lattice::key(a) < Lattice::key(b)
+  BlockPoint a, b;    // the leaf edge's corners (a block's view of each), key of a < key of b
   int object = 0;     // 0-based: the object whose surface crosses it
   bool wall = false;  // true: the part between the crossings is inside the object (its corners are not)
   double width = 0;   // model units: the narrowest such part along the edge

@@ -13,7 +13,7 @@ CornerField classify_leaf_corners(const CellTree& tree, const SurfaceIndex& surf
   std::vector<uint64_t> keys;
   keys.reserve(tree.leaves().size() * 2);
   for (int32_t leaf : tree.leaves())
-    for (int c = 0; c < 8; ++c) keys.push_back(Lattice::key(tree.corner(tree.cells()[leaf], c)));
+    for (int c = 0; c < 8; ++c) keys.push_back(tree.corner_key(tree.cells()[leaf], c));
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
   field.points.resize(keys.size());
@@ -21,20 +21,25 @@ CornerField classify_leaf_corners(const CellTree& tree, const SurfaceIndex& surf
   field.index.reserve(keys.size());
   for (size_t i = 0; i < keys.size(); ++i) {
     const uint64_t k = keys[i];
-    field.points[i] = {uint32_t(k >> 42), uint32_t((k >> 21) & 0x1fffff), uint32_t(k & 0x1fffff)};
+    field.points[i] = {0, {uint32_t(k >> 42), uint32_t((k >> 21) & 0x1fffff), uint32_t(k & 0x1fffff)}};  // cuboid
     field.index.try_emplace(k, static_cast<uint32_t>(i));
   }
+  if (tree.lattice().multi_block())  // a hex scaffold's keys are not coordinates: the view of the first leaf met
+    for (auto it = tree.leaves().rbegin(); it != tree.leaves().rend(); ++it) {
+      const Cell& cell = tree.cells()[*it];
+      for (int c = 0; c < 8; ++c) field.points[*field.index.find(tree.corner_key(cell, c))] = {cell.block, tree.corner(cell, c)};
+    }
   // Distances feed only the face decider and the snapping of cells at the leaf level: measure them there
   // only (the nearest-triangle search is slow far from the surface).
   std::vector<uint8_t> needs_distance(keys.size(), 0);
   for (int32_t leaf : tree.leaves())
     if (tree.cells()[leaf].level == tree.leaf_level())
-      for (int c = 0; c < 8; ++c) needs_distance[*field.index.find(Lattice::key(tree.corner(tree.cells()[leaf], c)))] = 1;
+      for (int c = 0; c < 8; ++c) needs_distance[*field.index.find(tree.corner_key(tree.cells()[leaf], c))] = 1;
   const Lattice& lattice = tree.lattice();
   parallel_for(IndexRange(0, keys.size(), 256), [&](const IndexRange& r) {
     check_cancelled();  // TBB cancels the other chunks and rethrows here
     for (size_t i = r.begin(); i != r.end(); ++i) {
-      const Vec3 p = lattice.point(field.points[i]);
+      const Vec3 p = lattice.point(field.points[i].block, field.points[i].p);
       CornerData& d = field.data[i];
       d.region = surfaces.region_of(p);
       const Sign s = surfaces.compare_distance(p, band);

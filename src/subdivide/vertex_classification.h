@@ -24,10 +24,10 @@ struct CornerData {
 
 struct CornerField {
   FlatMap<uint64_t, uint32_t, Hash64> index{~uint64_t(0)};  // lattice key -> position in `data`
-  std::vector<LatticeIndex> points;               // sorted by key
+  std::vector<BlockPoint> points;                 // sorted by key (one block's view of each)
   std::vector<CornerData> data;
-  const CornerData& at(LatticeIndex p) const {
-    const uint32_t* i = index.find(Lattice::key(p));
+  const CornerData& at(uint64_t key) const {
+    const uint32_t* i = index.find(key);
     if (!i) throw std::out_of_range("CornerField: not a classified corner");
     return data[*i];
   }

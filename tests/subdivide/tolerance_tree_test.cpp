@@ -40,7 +40,7 @@ TEST(Tolerance, RefusesNonsense) {
 Lattice unit_lattice(int levels) { return Lattice(Box3{{0, 0, 0}, {1, 1, 1}}, levels); }
 
 TEST(CellTree, UniformSplitsEverythingToTheLeafLevel) {
-  const CellTree tree(unit_lattice(4), SplitMode::Uniform, [](LatticeIndex, LatticeIndex) { return false; });
+  const CellTree tree(unit_lattice(4), SplitMode::Uniform, [](uint32_t, LatticeIndex, LatticeIndex) { return false; });
   EXPECT_EQ(tree.stats().leaves, 512);  // 8^(levels-1)
   for (int32_t leaf : tree.leaves()) EXPECT_EQ(tree.cells()[leaf].level, 3);
 }
@@ -49,8 +49,8 @@ TEST(CellTree, UniformSplitsEverythingToTheLeafLevel) {
 TEST(CellTree, AdaptiveRefinesOnlyBoundaryCellsAndKeepsTwoToOne) {
   const Lattice lattice = unit_lattice(7);
   const Vec3 p{0.3, 0.3, 0.3};
-  const CellTree tree(lattice, SplitMode::Adaptive, [&](LatticeIndex lo, LatticeIndex hi) {
-    const Vec3 a = lattice.point(lo), b = lattice.point(hi);
+  const CellTree tree(lattice, SplitMode::Adaptive, [&](uint32_t, LatticeIndex lo, LatticeIndex hi) {
+    const Vec3 a = lattice.cuboid_point(lo), b = lattice.cuboid_point(hi);
     return a.x <= p.x && p.x <= b.x && a.y <= p.y && p.y <= b.y && a.z <= p.z && p.z <= b.z;
   });
   int deepest = 0;
@@ -80,7 +80,7 @@ TEST(CellTree, AdaptiveRefinesOnlyBoundaryCellsAndKeepsTwoToOne) {
 
 TEST(CellTree, LocateFindsTheContainingLeaf) {
   const Lattice lattice = unit_lattice(5);
-  const CellTree tree(lattice, SplitMode::Adaptive, [](LatticeIndex lo, LatticeIndex) { return lo.i == 0 && lo.j == 0 && lo.k == 0; });
+  const CellTree tree(lattice, SplitMode::Adaptive, [](uint32_t, LatticeIndex lo, LatticeIndex) { return lo.i == 0 && lo.j == 0 && lo.k == 0; });
   for (uint32_t i = 0; i < lattice.n(); i += 3)
     for (uint32_t j = 0; j < lattice.n(); j += 5)
       for (uint32_t k = 0; k < lattice.n(); k += 7) {
@@ -94,9 +94,9 @@ TEST(CellTree, LocateFindsTheContainingLeaf) {
 
 TEST(Lattice, FarSideIsTheDomainBoundExactly) {
   const Lattice l(Box3{{-0.1, 0.2, 0.3}, {0.7, 1.1, 1.9}}, 9);
-  EXPECT_EQ(l.point({512, 512, 512}).x, 0.7);
-  EXPECT_EQ(l.point({512, 512, 512}).z, 1.9);
-  EXPECT_EQ(l.point({0, 0, 0}).y, 0.2);
+  EXPECT_EQ(l.cuboid_point({512, 512, 512}).x, 0.7);
+  EXPECT_EQ(l.cuboid_point({512, 512, 512}).z, 1.9);
+  EXPECT_EQ(l.cuboid_point({0, 0, 0}).y, 0.2);
   for (uint32_t i = 0; i < 512; ++i) EXPECT_LT(l.coordinate(0, i), l.coordinate(0, i + 1));  // monotone
 }
 
