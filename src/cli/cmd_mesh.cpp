@@ -58,7 +58,7 @@ const std::vector<OptionSpec> kMeshOptions = with_level_set_options({
     {"--no-topology-raise", false, "do not mesh one level deeper (within --extra-levels) when an interface's topology differs from its surface's"},
     {"--no-thin-part-repair", false, "when an interface's topology still differs at the deepest level, do not snap corners into parts thinner than a cell"},
     {"--snap-factor", true, "BOUNDARY corners within this many tolerances may be snapped across the surface to avoid a bridge piece (default 1)"},
-    {"--scaffold", true, "cuboid (default) | voronoi: the start of the subdivision (S10-S22; voronoi needs --stop-after scaffold for now)"},
+    {"--scaffold", true, "auto (default: voronoi for two or more side-by-side objects, else cuboid) | cuboid | voronoi: the start of the subdivision (S10-S22; voronoi: the objects' Voronoi cells split radially into hexes, each subdivided)"},
     {"--stop-after", true, "scaffold: write the scaffold itself (.vtu, cell-data 'cell' and 'object') and its report, no meshing"},
     {"--keep-invalid", false, "write the mesh even when an invariant fails (exit code stays 1)"},
     {"--quiet", false, "no progress on the terminal"},
@@ -251,17 +251,15 @@ int cmd_mesh(const std::vector<std::string>& argv) {
     arm_time_limit(seconds);
   }
   install_stop_signal_handlers();  // from here on SIGINT/SIGTERM stop the run cleanly (core/cancel.h)
-  const std::string scaffold = args.value("--scaffold").value_or("cuboid");
-  if (scaffold != "cuboid" && scaffold != "voronoi")
-    throw Error(ErrorKind::BadOption, "--scaffold must be cuboid or voronoi, not '" + scaffold + "'");
+  const std::string scaffold_option = args.value("--scaffold").value_or("auto");
+  if (scaffold_option != "cuboid" && scaffold_option != "voronoi" && scaffold_option != "auto")
+    throw Error(ErrorKind::BadOption, "--scaffold must be auto, cuboid or voronoi, not '" + scaffold_option + "'");
+  std::string scaffold = scaffold_option == "auto" ? "cuboid" : scaffold_option;  // auto: decided on the input below
   const bool stop_after_scaffold = args.has("--stop-after");
   if (stop_after_scaffold && *args.value("--stop-after") != "scaffold")
     throw Error(ErrorKind::BadOption, "--stop-after must be scaffold, not '" + *args.value("--stop-after") + "'");
   if (stop_after_scaffold && hex_mesh_format(out) != "vtu")
     throw Error(ErrorKind::UnsupportedFormat, "--stop-after scaffold writes .vtu only, not '" + out + "'");
-  if (scaffold == "voronoi" && !stop_after_scaffold)
-    throw Error(ErrorKind::BadOption, "--scaffold voronoi: meshing on the Voronoi scaffold (issue 5 part 5: subdivision of "
-                                      "general tri-linear hexes) is not built; --stop-after scaffold writes the scaffold");
   std::unique_ptr<ThreadLimit> threads;
   if (args.has("--threads")) {
     const int n = args.integer("--threads", 1);
@@ -288,11 +286,29 @@ int cmd_mesh(const std::vector<std::string>& argv) {
     level_set.input = prepare_objects(std::move(read));
   }
   const LoadedInput& input = level_set.input;
-  const PipelineInput pin = make_pipeline_input(
+  PipelineInput pin = make_pipeline_input(
       input, args.has("--domain") ? parse_domain(*args.value("--domain"))
                                   : cube_around(domain_from_margin(input.objects, args.number("--margin", 0.1))));
   check_inside_domain(input.objects, pin.domain);
+  // auto: the Voronoi scaffold when the box holds two or more side-by-side objects (the paper's case for it).
+  const bool nested = std::any_of(pin.nesting_depth.begin(), pin.nesting_depth.end(), [](int d) { return d > 0; });
+  if (scaffold_option == "auto" && pin.objects.size() >= 2 && !nested) scaffold = "voronoi";
+  parameters["scaffold"] = scaffold;
   if (stop_after_scaffold) return mesh_stop_after_scaffold(args, input, notes, pin, scaffold == "voronoi", parameters);
+  nlohmann::json scaffold_section;
+  if (scaffold == "voronoi") {
+    if (!args.has("--quiet") && ::isatty(2)) std::fprintf(stderr, "hexref: voronoi scaffold...\n");
+    try {
+      pin.scaffold = voronoi_blocks(pin, scaffold_section);
+    } catch (const Error& e) {
+      // Asked for by name: the error stands. Chosen by auto: the cuboid start, said on the terminal and in the report.
+      if (scaffold_option == "voronoi" || e.kind() != ErrorKind::ScaffoldFailed) throw;
+      parameters["scaffold"] = "cuboid";
+      parameters["scaffold_fallback"] = e.what();
+      scaffold_section = nullptr;
+      std::printf("hexref mesh: the Voronoi scaffold failed (%s); meshed on the cuboid scaffold\n", e.what());
+    }
+  }
 
   const bool show = !args.has("--quiet") && ::isatty(2);
   const MeshResult result = run_mesh_pipeline(pin, options, [&](const std::string& stage) {
@@ -300,6 +316,7 @@ int cmd_mesh(const std::vector<std::string>& argv) {
   });
   nlohmann::json report = mesh_report_json(input, notes, result, parameters);
   if (!level_set.report.is_null()) report["level_set"] = level_set.report;
+  if (!scaffold_section.is_null()) report["scaffold"] = scaffold_section;
   report["resources"] = {{"estimated_boundary_leaves", estimate.boundary_leaves}, {"estimated_leaves", estimate.leaves}, {"estimated_hexes", estimate.hexes},
                          {"estimated_bytes", estimate.bytes}, {"estimated_levels", estimate.levels},
                          {"max_memory", max_memory}};

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "invariants/mesh_invariants.h"
 #include "io/atomic_file.h"
 #include "report/json_values.h"
 #include "scaffold/build_scaffold.h"
@@ -25,6 +26,23 @@ scaffold::VoronoiScaffold cuboid_scaffold(const Box3& box) {
 }
 
 }  // namespace
+
+std::shared_ptr<const HexScaffold> voronoi_blocks(const PipelineInput& pin, nlohmann::json& section) {
+  const scaffold::VoronoiScaffold s = scaffold::build_voronoi_scaffold(pin.objects, pin.domain);
+  section = scaffold::scaffold_json(s);
+  for (const auto& r : s.invariants)
+    if (!r.ok()) throw Error(ErrorKind::ScaffoldFailed, "the Voronoi scaffold fails " + r.id + ": " + r.description);
+  const HexMesh rounded = scaffold::to_hex_mesh(s.scaffold);
+  const InvariantReport jac = check_jacobians(rounded);
+  section["rounded_jacobians"] = invariant_json(jac);
+  if (!jac.ok())
+    throw Error(ErrorKind::ScaffoldFailed, "the Voronoi scaffold rounded to doubles has " + std::to_string(jac.violations) +
+                                               " hexes with a non-positive corner (I-JAC)");
+  auto blocks = std::make_shared<HexScaffold>();
+  blocks->points = rounded.vertices;
+  blocks->hexes = rounded.hexes;
+  return blocks;
+}
 
 int mesh_stop_after_scaffold(const Args& args, const LoadedInput& input, const std::vector<std::string>& notes,
                              const PipelineInput& pin, bool voronoi, nlohmann::json parameters) {

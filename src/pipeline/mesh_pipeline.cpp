@@ -174,23 +174,20 @@ void repair_thin_parts(const PipelineInput& input, const CellTree& tree, const S
   }
 }
 
-// The levels per block of a hex scaffold: the fewest whose leaves are no longer than the cuboid's at `levels`
-// (the longest block side over 2^l at most the domain's longest side over 2^levels), so the rounded tolerance
-// keeps its meaning. Power-of-two comparisons: exact.
+// The levels per block of a hex scaffold. A lattice edge is at most the longest block edge over 2^l (a lattice line
+// of a tri-linear block interpolates linearly between two opposite block edges), and the cuboid's lattice edge at
+// `levels` is the rounded tolerance: l is the level nearest to it in log2 (ties finer), so the finest elements'
+// edges stay within a factor sqrt(2) of tau_r. Parameter choice in doubles (squared lengths), no geometric decision.
 int block_levels(const HexScaffold& scaffold, double longest, int levels) {
-  double extent = 0;
-  for (const Hex& h : scaffold.hexes) {
-    Vec3 lo = scaffold.points[h[0]], hi = lo;
-    for (uint32_t v : h)
-      for (int a = 0; a < 3; ++a) {
-        lo[a] = std::min(lo[a], scaffold.points[v][a]);
-        hi[a] = std::max(hi[a], scaffold.points[v][a]);
-      }
-    for (int a = 0; a < 3; ++a) extent = std::max(extent, hi[a] - lo[a]);
-  }
-  const double leaf = std::ldexp(longest, -levels);
+  double edge2 = 0;
+  for (const Hex& h : scaffold.hexes)
+    for (const auto& e : kHexEdges) {
+      const Vec3 d = scaffold.points[h[e[1]]] - scaffold.points[h[e[0]]];
+      edge2 = std::max(edge2, dot(d, d));
+    }
+  const double unit = std::ldexp(longest, -levels);
   int l = 1;
-  while (l < Lattice::kMaxBlockLevels && std::ldexp(extent, -l) > leaf) ++l;
+  while (l < Lattice::kMaxBlockLevels && std::ldexp(edge2, -2 * l) > 2 * unit * unit) ++l;
   return l;
 }
 

@@ -75,6 +75,10 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
   p["levels_raised"] = result.levels_raised;
   if (result.levels_raised) p["levels_raised_because"] = result.raise_reason;
   if (!result.raise_skipped.empty()) p["levels_not_raised_because"] = result.raise_skipped;
+  if (result.scaffold_blocks > 1 || p.value("scaffold", "cuboid") != "cuboid") {
+    p["scaffold_blocks"] = result.scaffold_blocks;
+    p["block_levels"] = result.block_levels;  // lattice levels inside each scaffold block
+  }
   p["domain"] = {vec(result.domain.lo), vec(result.domain.hi)};
   p["band"] = result.tolerance.rounded;
   report["parameters"] = p;
