@@ -254,10 +254,12 @@ int effective_levels(const Scene& scene, double L) {
   return levels;
 }
 
-Meshed mesh_scene(const Scene& scene, CheckLevel check, const Box3* domain, int smooth_steps, double merge_angle) {
+Meshed mesh_scene(const Scene& scene, CheckLevel check, const Box3* domain, int smooth_steps, double merge_angle,
+                  std::shared_ptr<const HexScaffold> scaffold) {
   Meshed m;
   m.input = prepare_objects(files_of(scene));
-  const PipelineInput pin = make_pipeline_input(m.input, domain ? *domain : default_domain(m.input));
+  PipelineInput pin = make_pipeline_input(m.input, domain ? *domain : default_domain(m.input));
+  pin.scaffold = std::move(scaffold);
   MeshOptions o;
   if (smooth_steps >= 0) o.smooth.steps = smooth_steps;
   if (smooth_steps == 0) {  // no position post-processing at all (feature capture, the optimiser, the distance and crease fits depend on order)

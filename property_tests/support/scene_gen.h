@@ -62,8 +62,9 @@ struct Meshed {
 };
 // smooth_steps < 0: the pipeline's default; 0: no smoothing, feature capture or local optimisation.
 // merge_angle >= 0: S59 boundary merging on (--merge-angle).
+// scaffold: the blocks to subdivide (null: the domain cuboid).
 Meshed mesh_scene(const Scene& scene, CheckLevel check, const Box3* domain = nullptr, int smooth_steps = -1,
-                  double merge_angle = -1);
+                  double merge_angle = -1, std::shared_ptr<const HexScaffold> scaffold = nullptr);
 Box3 default_domain(const LoadedInput& input);
 // A cube on the 2^-4 grid with a power-of-two side containing the default domain: its cells are dyadic.
 Box3 dyadic_domain(const LoadedInput& input);

@@ -275,6 +275,15 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
       result.raise_reason = "tunnel cells remained (--split-tunnels)";
       continue;
     }
+    // S38: a cut piece no centre makes positive (a tunnel piece bent by a skewed scaffold block, measured) is not
+    // a basic case at this resolution: one level deeper, while the budget and the memory limit allow.
+    if (options.topology_raise && result.final_split.inverted_pieces > 0 && extra < options.extra_levels &&
+        (options.max_memory == 0 ||
+         estimate_resources(meshes, input.domain, attempt_levels + 1, options.split).bytes <= double(options.max_memory))) {
+      result.raise_reason = std::to_string(result.final_split.inverted_pieces) + " cut piece(s) inverted at " +
+                            std::to_string(attempt_levels) + " levels";
+      continue;
+    }
     // S38/S67: the cells are "recursively subdivided till they fall into the basic cases"; a handle or a part
     // thinner than a cell closes or splits, which I-IFACE sees on the unsmoothed mesh already (smoothing does not
     // change the combinatorics). One level deeper, when the budget and the memory limit allow.

@@ -485,12 +485,28 @@ class MeshAssembler {
           int64_t q[3];
           for (int a = 0; a < 3; ++a) q[a] = d[a] < 0 ? o[a] - 1 : d[a] == 0 ? o[a] + s / 2 : o[a] + s;
           if (q[0] < 0 || q[1] < 0 || q[2] < 0 || q[0] >= n || q[1] >= n || q[2] >= n) {
-            if (lattice_.multi_block()) return false;  // another block's cell (or none): not merged
-            continue;
+            if (lattice_.multi_block() && !same_level_across_blocks(cell, d)) return false;
+            continue;  // outside the domain: nothing
           }
           const Cell& c = tree_.cells()[tree_.locate(cell.block, {uint32_t(q[0]), uint32_t(q[1]), uint32_t(q[2])})];
           if (c.level != cell.level) return false;
         }
+    return true;
+  }
+
+  // Beyond the block: every leaf holding the middle of the shared face or edge (any block's view) has the level.
+  bool same_level_across_blocks(const Cell& cell, const int64_t d[3]) const {
+    const int64_t s = tree_.size_of(cell), o[3] = {cell.origin.i, cell.origin.j, cell.origin.k};
+    uint32_t m[3];
+    for (int a = 0; a < 3; ++a) m[a] = static_cast<uint32_t>(d[a] < 0 ? o[a] : d[a] == 0 ? o[a] + s / 2 : o[a] + s);
+    std::vector<BlockPoint> views;
+    std::vector<int32_t> leaves;
+    lattice_.representations(cell.block, {m[0], m[1], m[2]}, views);
+    for (const BlockPoint& v : views) {
+      tree_.leaves_containing(v.block, v.p, leaves);
+      for (int32_t leaf : leaves)
+        if (tree_.cells()[leaf].level != cell.level) return false;
+    }
     return true;
   }
 

@@ -49,7 +49,8 @@ TEST(ScaffoldCli, CuboidStopAfterScaffoldIsOneHex) {
   const auto dir = scratch_dir("scaffold_cli_cuboid");
   const auto off = two_ellipsoids(dir);
   const auto vtu = dir / "s.vtu", json = dir / "r.json";
-  const auto r = run_hexref({"mesh", off.string(), "--stop-after", "scaffold", "-o", vtu.string(), "--report", json.string()});
+  const auto r = run_hexref({"mesh", off.string(), "--scaffold", "cuboid", "--stop-after", "scaffold", "-o", vtu.string(),
+                             "--report", json.string()});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto report = nlohmann::json::parse(read_text(json));
   EXPECT_EQ(report.at("scaffold").at("scaffold_hexes").get<int>(), 1);
@@ -60,12 +61,9 @@ TEST(ScaffoldCli, RefusalsAreNamedAndWriteNothing) {
   const auto dir = scratch_dir("scaffold_cli_refusals");
   const auto off = two_ellipsoids(dir);
   const auto out = dir / "m.vtu";
-  auto r = run_hexref({"mesh", off.string(), "--scaffold", "voronoi", "-o", out.string()});
+  auto r = run_hexref({"mesh", off.string(), "--scaffold", "power", "-o", out.string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("bad-option"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("not built"), std::string::npos) << r.output;
-  r = run_hexref({"mesh", off.string(), "--scaffold", "power", "-o", out.string()});
-  EXPECT_EQ(r.exit_code, 2);
   r = run_hexref({"mesh", off.string(), "--stop-after", "octree", "-o", out.string()});
   EXPECT_EQ(r.exit_code, 2);
   r = run_hexref({"mesh", off.string(), "--scaffold", "voronoi", "--stop-after", "scaffold", "-o", (dir / "m.msh").string()});
@@ -80,10 +78,16 @@ TEST(ScaffoldCli, NestedObjectsAreRefusedWithScaffoldFailed) {
   const auto off = dir / "nested.off";
   ASSERT_EQ(run_hexref({"example", "nested-spheres", "-o", off.string()}).exit_code, 0);
   const auto out = dir / "s.vtu";
-  const auto r = run_hexref({"mesh", off.string(), "--scaffold", "voronoi", "--stop-after", "scaffold", "-o", out.string()});
+  auto r = run_hexref({"mesh", off.string(), "--scaffold", "voronoi", "--stop-after", "scaffold", "-o", out.string()});
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("scaffold-failed"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(out));
+  // Meshing on it, asked for by name: the same refusal, nothing written (auto would take the cuboid).
+  const auto mesh = std::filesystem::path(out).replace_extension(".msh");
+  r = run_hexref({"mesh", off.string(), "--scaffold", "voronoi", "--levels", "3", "-o", mesh.string()});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("scaffold-failed"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(mesh));
 }
 
 }  // namespace

@@ -1,0 +1,77 @@
+// Meshing on hex scaffolds (issue 5 part 5) on random inputs:
+//  - any valid scene (one shape, 2-3 disjoint ones, nested ones) meshed on a random skewed 2x2x2 block scaffold of
+//    its domain (random inner vertices, block orientations and vertex ids) keeps every invariant of the full check;
+//  - random side-by-side scenes meshed on their own Voronoi scaffold, when it builds (the site bound is kept low so
+//    ctest stays fast; the refusal is then the named scaffold-failed), keep every invariant of the full check.
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <memory>
+
+#include "../tests/subdivide/block_scaffold.h"
+#include "scaffold/build_scaffold.h"
+#include "support/scene_gen.h"
+
+namespace hexref::props {
+namespace {
+
+std::string failed(const MeshResult& r) {
+  std::string out;
+  for (const InvariantReport& inv : r.invariants)
+    if (!inv.ok()) out += inv.id + " ";
+  return out;
+}
+
+// The unit-box scaffold mapped onto the domain (scaling and translation keep every corner positive).
+std::shared_ptr<HexScaffold> blocks_of(const Box3& domain, uint64_t seed, double skew) {
+  auto s = std::make_shared<HexScaffold>(testing::skewed_blocks(seed, skew).scaffold);
+  const Vec3 size = domain.size();
+  for (Vec3& p : s->points) {
+    Vec3 q = p;
+    for (int a = 0; a < 3; ++a) q[a] = p[a] == 1 ? domain.hi[a] : domain.lo[a] + p[a] * size[a];  // box faces exact
+    p = q;
+  }
+  return s;
+}
+
+RC_GTEST_PROP(ScaffoldMeshProperties, AnyValidSceneOnSkewedBlocksKeepsEveryInvariant, ()) {
+  const Scene scene = *gen_valid();
+  const uint64_t seed = *rc::gen::inRange<uint64_t>(1, 1000000);
+  const double skew = *rc::gen::element(0.0, 0.06, 0.12);
+  const LoadedInput input = prepare_objects(files_of(scene));
+  const Box3 domain = default_domain(input);
+  const Meshed m = mesh_scene(scene, CheckLevel::Full, &domain, -1, -1, blocks_of(domain, seed, skew));
+  RC_TAG(scene.shapes.size());
+  RC_ASSERT(m.result.scaffold_blocks == 8);
+  RC_ASSERT(failed(m.result) == std::string());
+  RC_ASSERT(m.result.inverted == 0);
+}
+
+RC_GTEST_PROP(ScaffoldMeshProperties, SideBySideScenesOnTheirVoronoiScaffoldKeepEveryInvariant, ()) {
+  const Scene scene = *gen_disjoint();
+  const LoadedInput input = prepare_objects(files_of(scene));
+  const Box3 domain = default_domain(input);
+  scaffold::ScaffoldOptions options;
+  options.max_sites = 24;
+  scaffold::VoronoiScaffold v;
+  try {
+    v = scaffold::build_voronoi_scaffold(input.objects, domain, options);
+  } catch (const Error& e) {
+    RC_ASSERT(e.kind() == ErrorKind::ScaffoldFailed);
+    RC_TAG("scaffold refused");
+    return;
+  }
+  RC_ASSERT(v.ok());
+  const HexMesh rounded = scaffold::to_hex_mesh(v.scaffold);
+  auto blocks = std::make_shared<HexScaffold>();
+  blocks->points = rounded.vertices;
+  blocks->hexes = rounded.hexes;
+  const Meshed m = mesh_scene(scene, CheckLevel::Full, &domain, -1, -1, blocks);
+  RC_TAG("meshed");
+  RC_ASSERT(m.result.scaffold_blocks == static_cast<int>(v.scaffold.hexes.size()));
+  RC_ASSERT(failed(m.result) == std::string());
+  RC_ASSERT(m.result.inverted == 0);
+}
+
+}  // namespace
+}  // namespace hexref::props

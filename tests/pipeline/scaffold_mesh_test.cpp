@@ -1,0 +1,118 @@
+// Meshing on a hex scaffold (issue 5 part 5): the subdivision, classification, final split, smoothing and checks
+// run unchanged on general tri-linear blocks. On generated skewed 2x2x2 scaffolds (every relative block orientation)
+// with a sphere and a torus crossing the block boundaries, every invariant of the full check holds, nothing inverts,
+// every interface has its surface's topology and the region volumes converge to the exact ones like the cuboid's.
+// Through the CLI, `--scaffold auto` (the default) meshes the bundled two ellipsoids on their Voronoi scaffold.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "../subdivide/block_scaffold.h"
+#include "core/parallel.h"
+#include "examples/generators.h"
+#include "input/load_input.h"
+#include "pipeline/mesh_pipeline.h"
+#include "pipeline_support.h"
+
+namespace hexref {
+namespace {
+
+const Box3 kUnit{{0, 0, 0}, {1, 1, 1}};
+
+PipelineInput sphere_and_torus() {
+  // Both cross the blocks' inner faces (near the planes x, y, z = 0.5), 0.15 apart.
+  const SurfaceMesh sphere = examples::icosphere({0.28, 0.3, 0.52}, 0.17, 3);
+  const SurfaceMesh torus = examples::torus({0.68, 0.66, 0.49}, 0.16, 0.06, 32, 16);
+  return make_pipeline_input(prepare_objects({{"sphere", sphere}, {"torus", torus}}), kUnit);
+}
+
+double worst_object_volume_error(const MeshResult& r) {
+  double worst = 0;
+  for (const RegionVolume& v : r.region_volumes)
+    if (v.region > 0) worst = std::max(worst, std::abs(v.mesh - v.exact) / v.exact);
+  return worst;
+}
+
+TEST(ScaffoldMesh, SkewedBlocksMeshWithEveryInvariantInEveryOrientation) {
+  PipelineInput in = sphere_and_torus();
+  MeshOptions o;
+  o.levels = 5;
+  o.check = CheckLevel::Full;
+  for (uint64_t seed = 1; seed <= 3; ++seed) {
+    in.scaffold = std::make_shared<HexScaffold>(testing::skewed_blocks(seed).scaffold);
+    const MeshResult r = run_mesh_pipeline(in, o, {});
+    EXPECT_EQ(r.scaffold_blocks, 8);
+    for (const InvariantReport& inv : r.invariants) EXPECT_TRUE(inv.ok()) << "seed " << seed << ": " << inv.id;
+    EXPECT_EQ(r.inverted, 0);
+    EXPECT_GT(r.min_scaled_jacobian, 0);
+    ASSERT_EQ(r.interfaces.size(), 2u);
+    EXPECT_GT(r.mesh.hanging.size(), 0u);  // adaptive: hanging nodes, also on block faces
+    EXPECT_LT(worst_object_volume_error(r), 0.2) << "seed " << seed;  // level 5: coarse for the torus's tube
+  }
+}
+
+// Measured: worst object error 0.145, 0.035, 0.0089 at levels 5, 6, 7 on the blocks (the cuboid: 0.201, 0.022,
+// 0.0037): second order, about a quarter per level.
+TEST(ScaffoldMesh, RegionVolumesConvergeLikeTheCuboids) {
+  PipelineInput in = sphere_and_torus();
+  in.scaffold = std::make_shared<HexScaffold>(testing::skewed_blocks(5).scaffold);
+  MeshOptions o;
+  double previous = 1;
+  for (int levels : {5, 6, 7}) {
+    o.levels = levels;
+    const MeshResult r = run_mesh_pipeline(in, o, {});
+    ASSERT_TRUE(r.ok()) << levels;
+    const double e = worst_object_volume_error(r);
+    EXPECT_LT(e, 0.5 * previous) << levels;
+    previous = e;
+  }
+  EXPECT_LT(previous, 0.015);
+}
+
+TEST(ScaffoldMesh, SameResultForOneAndTwoThreads) {
+  PipelineInput in = sphere_and_torus();
+  in.scaffold = std::make_shared<HexScaffold>(testing::skewed_blocks(2).scaffold);
+  MeshOptions o;
+  o.levels = 4;
+  MeshResult one, two;
+  {
+    ThreadLimit limit(1);
+    one = run_mesh_pipeline(in, o, {});
+  }
+  {
+    ThreadLimit limit(2);
+    two = run_mesh_pipeline(in, o, {});
+  }
+  ASSERT_EQ(one.mesh.vertices.size(), two.mesh.vertices.size());
+  EXPECT_TRUE(one.mesh.hexes == two.mesh.hexes);
+  for (size_t v = 0; v < one.mesh.vertices.size(); ++v) ASSERT_TRUE(one.mesh.vertices[v] == two.mesh.vertices[v]) << v;
+}
+
+TEST(ScaffoldMesh, CliMeshesTwoObjectsOnTheirVoronoiScaffoldByDefault) {
+  namespace fs = std::filesystem;
+  const fs::path dir = testing::scratch_dir("scaffold_mesh_cli");
+  const fs::path in = testing::example_file(dir, "two-ellipsoids");
+  const testing::MeshRun v = testing::mesh_run({in.string()}, dir / "v.vtu", {"--levels", "4", "--check", "full"});
+  ASSERT_EQ(v.result.exit_code, 0) << v.result.output;
+  EXPECT_EQ(v.report["parameters"]["scaffold"], "voronoi");
+  EXPECT_GT(v.report["parameters"]["scaffold_blocks"].get<int>(), 1);
+  EXPECT_TRUE(v.report["scaffold"]["ok"].get<bool>());
+  EXPECT_TRUE(v.report["scaffold"]["rounded_jacobians"]["ok"].get<bool>());
+  testing::expect_all_invariants_ok(v.report);
+  const auto check = testing::run_hexref({"check", (dir / "v.vtu").string(), "--surface", in.string()});
+  EXPECT_EQ(check.exit_code, 0) << check.output;
+  // The cuboid on request: one block.
+  const testing::MeshRun c = testing::mesh_run({in.string()}, dir / "c.vtu", {"--levels", "4", "--scaffold", "cuboid"});
+  ASSERT_EQ(c.result.exit_code, 0) << c.result.output;
+  EXPECT_EQ(c.report["parameters"]["scaffold"], "cuboid");
+  EXPECT_FALSE(c.report["parameters"].contains("scaffold_blocks"));
+  // Nested objects: auto keeps the cuboid (the Voronoi partition separates side-by-side objects only).
+  const fs::path nested = testing::example_file(dir, "nested-spheres");
+  const testing::MeshRun n = testing::mesh_run({nested.string()}, dir / "n.vtu", {"--levels", "4"});
+  ASSERT_EQ(n.result.exit_code, 0) << n.result.output;
+  EXPECT_EQ(n.report["parameters"]["scaffold"], "cuboid");
+}
+
+}  // namespace
+}  // namespace hexref
