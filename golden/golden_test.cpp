@@ -31,13 +31,16 @@ struct Case {
   std::string example;  // `hexref example` name, or empty for a shared mesh
   std::string shared;   // file under ../shared/data/meshes
   int levels;
+  std::vector<std::string> args = {};  // extra `hexref mesh` arguments
 };
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name << " (levels " << c.levels << ")"; }
 
 const std::vector<Case> kCases = {
     {"icosphere", "icosphere", "", 5},       {"torus", "torus", "", 5},
-    {"two-ellipsoids", "two-ellipsoids", "", 5}, {"nested-spheres", "nested-spheres", "", 5},
+    {"two-ellipsoids", "two-ellipsoids", "", 5},  // two side-by-side objects: the Voronoi scaffold (auto)
+    {"two-ellipsoids-cuboid", "two-ellipsoids", "", 5, {"--scaffold", "cuboid"}},
+    {"nested-spheres", "nested-spheres", "", 5},
     {"sharp-box", "sharp-box", "", 4},       {"fandisk", "", "fandisk.obj", 5},
 };
 
@@ -158,8 +161,10 @@ TEST_P(Golden, MatchesExpected) {
     surface = testing::shared_meshes_dir() / c.shared;
   }
   const fs::path hex = dir / "hexref.hex", report_path = dir / "report.json", tet = dir / "tet2hex.vtu";
-  auto r = testing::run_hexref({"mesh", surface.string(), "-o", hex.string(), "--levels", std::to_string(c.levels),
-                                "--check", "full", "--report", report_path.string(), "--quiet", "--threads", "1"});
+  std::vector<std::string> mesh_args = {"mesh", surface.string(), "-o", hex.string(), "--levels", std::to_string(c.levels),
+                                        "--check", "full", "--report", report_path.string(), "--quiet", "--threads", "1"};
+  mesh_args.insert(mesh_args.end(), c.args.begin(), c.args.end());
+  auto r = testing::run_hexref(mesh_args);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const json report = json::parse(testing::read_text(report_path));
   const json& domain = report["parameters"]["domain"];
