@@ -13,6 +13,7 @@
 #include "examples/generators.h"
 #include "input/load_input.h"
 #include "pipeline/mesh_pipeline.h"
+#include "scaffold/build_scaffold.h"
 #include "pipeline_support.h"
 
 namespace hexref {
@@ -87,6 +88,30 @@ TEST(ScaffoldMesh, SameResultForOneAndTwoThreads) {
   ASSERT_EQ(one.mesh.vertices.size(), two.mesh.vertices.size());
   EXPECT_TRUE(one.mesh.hexes == two.mesh.hexes);
   for (size_t v = 0; v < one.mesh.vertices.size(); ++v) ASSERT_TRUE(one.mesh.vertices[v] == two.mesh.vertices[v]) << v;
+}
+
+// Degenerate position (issue 5): grid-aligned cubes, whose samples are co-spherical in many ways and whose box is
+// symmetric about them, meshed on their Voronoi scaffold: every invariant of the full check, sharp cube volumes.
+TEST(ScaffoldMesh, GridAlignedCubesMeshOnTheirVoronoiScaffold) {
+  const LoadedInput loaded = prepare_objects({{"left", examples::box({-1, -0.5, -0.5}, {-0.25, 0.5, 0.5}, 2)},
+                                              {"right", examples::box({0.25, -0.5, -0.5}, {1, 0.5, 0.5}, 2)}});
+  PipelineInput in = make_pipeline_input(loaded, Box3{{-2, -2, -2}, {2, 2, 2}});
+  const scaffold::VoronoiScaffold v = scaffold::build_voronoi_scaffold(in.objects, in.domain);
+  ASSERT_TRUE(v.ok());
+  EXPECT_GT(v.stats.cospherical_facets, 0);
+  const HexMesh rounded = scaffold::to_hex_mesh(v.scaffold);
+  auto blocks = std::make_shared<HexScaffold>();
+  blocks->points = rounded.vertices;
+  blocks->hexes = rounded.hexes;
+  in.scaffold = blocks;
+  MeshOptions o;
+  o.levels = 5;
+  o.check = CheckLevel::Full;
+  const MeshResult r = run_mesh_pipeline(in, o, {});
+  EXPECT_EQ(r.scaffold_blocks, static_cast<int>(rounded.hexes.size()));
+  for (const InvariantReport& inv : r.invariants) EXPECT_TRUE(inv.ok()) << inv.id;
+  EXPECT_EQ(r.inverted, 0);
+  EXPECT_LT(worst_object_volume_error(r), 0.05);
 }
 
 TEST(ScaffoldMesh, CliMeshesTwoObjectsOnTheirVoronoiScaffoldByDefault) {
