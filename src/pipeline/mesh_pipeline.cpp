@@ -174,6 +174,23 @@ void repair_thin_parts(const PipelineInput& input, const CellTree& tree, const S
   }
 }
 
+// The levels per block of a hex scaffold. A lattice edge is at most the longest block edge over 2^l (a lattice line
+// of a tri-linear block interpolates linearly between two opposite block edges), and the cuboid's lattice edge at
+// `levels` is the rounded tolerance: l is the level nearest to it in log2 (ties finer), so the finest elements'
+// edges stay within a factor sqrt(2) of tau_r. Parameter choice in doubles (squared lengths), no geometric decision.
+int block_levels(const HexScaffold& scaffold, double longest, int levels) {
+  double edge2 = 0;
+  for (const Hex& h : scaffold.hexes)
+    for (const auto& e : kHexEdges) {
+      const Vec3 d = scaffold.points[h[e[1]]] - scaffold.points[h[e[0]]];
+      edge2 = std::max(edge2, dot(d, d));
+    }
+  const double unit = std::ldexp(longest, -levels);
+  int l = 1;
+  while (l < Lattice::kMaxBlockLevels && std::ldexp(edge2, -2 * l) > 2 * unit * unit) ++l;
+  return l;
+}
+
 }  // namespace
 
 PipelineInput make_pipeline_input(const LoadedInput& input, const Box3& domain) {
@@ -223,10 +240,15 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
   for (int extra = 0;; ++extra) {
     const int attempt_levels = levels + extra;
     check_memory_estimate(estimate_resources(meshes, input.domain, attempt_levels, options.split), options.max_memory);
-    const Lattice lattice(input.domain, attempt_levels);
-    say("subdivision (" + std::to_string(attempt_levels) + " levels)");
-    const CellTree tree(lattice, options.split, [&](LatticeIndex lo, LatticeIndex hi) {
-      return surfaces.any_meets_box(Box3{lattice.point(lo), lattice.point(hi)});
+    const Lattice lattice =
+        input.scaffold ? Lattice(*input.scaffold, input.domain, block_levels(*input.scaffold, longest, attempt_levels))
+                       : Lattice(input.domain, attempt_levels);
+    result.scaffold_blocks = static_cast<int>(lattice.blocks());
+    result.block_levels = lattice.levels();
+    say("subdivision (" + std::to_string(attempt_levels) + " levels" +
+        (input.scaffold ? ", " + std::to_string(lattice.levels()) + " per scaffold block" : std::string()) + ")");
+    const CellTree tree(lattice, options.split, [&](uint32_t block, LatticeIndex lo, LatticeIndex hi) {
+      return surfaces.any_meets_box(lattice.cell_bounds(block, lo, hi));
     });
     result.tree = tree.stats();
     clock.lap("subdivision");
@@ -251,6 +273,15 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
     // S38 literal: tunnel cells are split further (the whole run one level deeper, see spec/subdivision.md).
     if (options.split_tunnels && result.final_split.tunnel_suspects > 0 && extra < options.extra_levels) {
       result.raise_reason = "tunnel cells remained (--split-tunnels)";
+      continue;
+    }
+    // S38: a cut piece no centre makes positive (a tunnel piece bent by a skewed scaffold block, measured) is not
+    // a basic case at this resolution: one level deeper, while the budget and the memory limit allow.
+    if (options.topology_raise && result.final_split.inverted_pieces > 0 && extra < options.extra_levels &&
+        (options.max_memory == 0 ||
+         estimate_resources(meshes, input.domain, attempt_levels + 1, options.split).bytes <= double(options.max_memory))) {
+      result.raise_reason = std::to_string(result.final_split.inverted_pieces) + " cut piece(s) inverted at " +
+                            std::to_string(attempt_levels) + " levels";
       continue;
     }
     // S38/S67: the cells are "recursively subdivided till they fall into the basic cases"; a handle or a part
