@@ -1,6 +1,8 @@
 #include "scaffold/build_scaffold.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <array>
 #include <map>
 #include <set>
@@ -11,6 +13,7 @@
 #include "scaffold/sample_partition.h"
 #include "scaffold/scaffold_checks.h"
 #include "scaffold/site_acceptance.h"
+#include "scaffold/site_choice.h"
 
 namespace hexref::scaffold {
 
@@ -141,7 +144,7 @@ SiteDiagram simple_diagram(std::vector<Site>& sites, const std::vector<SurfaceOb
       Vec3 moved = sites[i].position;
       for (int a = 0; a < 3; ++a) moved[a] += delta * jitter(i, attempt, a);
       if (strictly_inside_box(moved, box) &&
-          exact::side_of_closed_surface(objects[sites[i].object].mesh, moved) == Sign::Negative)
+          site_region(objects, moved) == (sites[i].exterior ? -1 : sites[i].object))
         sites[i].position = moved;
     }
     ++stats.perturbations;
@@ -192,9 +195,37 @@ VoronoiScaffold build_voronoi_scaffold(const std::vector<SurfaceObject>& objects
     const auto constraints = star_constraints(objects, out.diagram, out.sites, contents);
     std::vector<int> no_centre_cells, no_centre;
     out.scaffold = radial_scaffold(out.diagram, out.sites, &constraints, &no_centre_cells);
+    std::vector<Site> split_sites;  // for Conflict and Centre cells (site_choice.h)
+    int troubles[3] = {0, 0, 0};
     for (int c : no_centre_cells) {
       if (failing[c]) continue;
       const QPoint site = to_q(out.sites[c].position);
+      std::vector<QPoint> patch;
+      for (const TriangleRef& r : contents.triangles[c])
+        for (uint32_t v : objects[r.object].mesh.triangles[r.triangle]) patch.push_back(to_q(objects[r.object].mesh.vertices[v]));
+      const CellDiagnosis d = diagnose_cell(out.diagram.cells[c].polytope, constraints[c], site, patch);
+      ++troubles[static_cast<int>(d.trouble)];
+      if (std::getenv("SCAFFOLD_DIAG")) {
+        const Box3& b = out.diagram.cells[c].bounds;
+        int own = 0;
+        for (const TriangleRef& r : contents.triangles[c]) own += r.object == out.sites[c].object;
+        std::fprintf(stderr, "DIAG cell %d ext %d trouble %s own %d diag %.3g |s-h| %.3g h_region %d\n", c,
+                     (int)out.sites[c].exterior, cell_trouble_name(d.trouble), own, norm(b.hi - b.lo),
+                     d.trouble == CellTrouble::Star ? 0.0 : norm(to_double(d.split_point) - out.sites[c].position),
+                     d.trouble == CellTrouble::Star ? 9 : site_region(objects, to_double(d.split_point)));
+      }
+      if (d.trouble != CellTrouble::Star) {
+        const Vec3 p = to_double(d.split_point);
+        const int region = site_region(objects, p);
+        if (region != -2 && !(d.split_point == site) && strictly_inside(out.diagram.cells[c], d.split_point)) {
+          used.insert(key_of(p));
+          split_sites.push_back({p, region >= 0 ? region : out.sites[c].object, region < 0});
+        } else {
+          no_centre.push_back(c);
+        }
+        continue;
+      }
+      // The star kernel is empty, so the site itself sees some own triangle from behind: split at its pole.
       bool star_failure = false;
       for (const TriangleRef& r : contents.triangles[c]) {
         if (r.object != out.sites[c].object) continue;
@@ -212,9 +243,15 @@ VoronoiScaffold build_voronoi_scaffold(const std::vector<SurfaceObject>& objects
     for (const AcceptanceFailure& f : failures) separation_failures += f.separation;
     say("iteration " + std::to_string(stats.iterations) + ": " + std::to_string(out.sites.size()) + " sites, " +
         std::to_string(out.scaffold.hexes.size()) + " hexes; cells failing: " + std::to_string(separation_failures) +
-        " separation, " + std::to_string(failures.size() - separation_failures) + " star, " +
-        std::to_string(no_centre.size()) + " without a valid centre");
-    if (failures.empty() && no_centre.empty()) break;
+        " separation, " + std::to_string(troubles[0]) + " star (empty star kernel), " + std::to_string(troubles[1]) +
+        " conflict (star kernel misses K(C)), " + std::to_string(troubles[2]) + " centre (empty K(C)); " +
+        std::to_string(no_centre.size()) + " split at the nearest interior maximum");
+    if (failures.empty() && no_centre.empty() && split_sites.empty()) break;
+    for (const Site& s : split_sites) {
+      out.sites.push_back(s);
+      ++stats.centre_splits;
+      stats.exterior_sites += s.exterior;
+    }
     for (const AcceptanceFailure& f : failures) {
       Vec3 p;
       if (!candidates.near_triangle(f.object, f.triangle, used, p))
@@ -236,7 +273,7 @@ VoronoiScaffold build_voronoi_scaffold(const std::vector<SurfaceObject>& objects
     if (static_cast<int>(out.sites.size()) > options.max_sites) {
       if (failures.empty())
         throw Error(ErrorKind::ScaffoldFailed, "site insertion (S19/S20) reached " + std::to_string(options.max_sites) +
-                                                   " sites and cell " + std::to_string(no_centre.front()) +
+                                                   " sites and cell " + std::to_string(no_centre_cells.front()) +
                                                    " still has no centre keeping every hex corner positive");
       const AcceptanceFailure& f = failures.front();
       throw Error(ErrorKind::ScaffoldFailed,

@@ -40,6 +40,7 @@ struct ScaffoldStats {
   int iterations = 0;        // diagrams built for A(S*)
   int lateral_splits = 0;    // sites inserted after the first one per object (for C-SEP' or STAR)
   int centre_splits = 0;     // sites inserted into cells that had no valid radial centre (S20)
+  int exterior_sites = 0;    // of those, sites strictly outside every object (site_choice.h)
   int perturbations = 0;     // degeneracy perturbations applied
   int64_t degeneracies_seen = 0;
   std::vector<int> sites_per_object;

@@ -10,7 +10,6 @@ namespace hexref::scaffold {
 
 namespace {
 
-constexpr size_t kMaxKernelPlanes = 400;
 
 struct QLess {
   bool operator()(const QPoint& a, const QPoint& b) const { return lex_less(a, b); }
@@ -123,10 +122,7 @@ ExactScaffold radial_scaffold(const SiteDiagram& diagram, const std::vector<Site
     }
     if (!valid(centre, hexes)) {
       kind = CentreKind::Kernel;
-      // Efficiency bound only (never correctness): a cell with more than kMaxKernelPlanes star half-spaces whose
-      // site and vertex average both fail is split rather than searched.
-      const ConvexPolytope k = extra.size() > kMaxKernelPlanes ? ConvexPolytope{}
-                                                               : kernel(p, hexes, extra, to_q(sites[cell.site].position));
+      const ConvexPolytope k = kernel(p, hexes, extra, to_q(sites[cell.site].position));
       const bool found = !k.empty() && sgn(volume(k)) > 0;
       if (found) {
         const QPoint exact = vertex_average(k.vertices);
@@ -164,6 +160,10 @@ ExactScaffold radial_scaffold(const SiteDiagram& diagram, const std::vector<Site
     s.centre_kind.push_back(kind);
   }
   return s;
+}
+
+ConvexPolytope centre_kernel(const ConvexPolytope& cell, const std::vector<QPlane>& extra, const QPoint& site) {
+  return kernel(cell, radial_hexes(cell, site), extra, site);
 }
 
 HexMesh to_hex_mesh(const ExactScaffold& s) {

@@ -50,6 +50,11 @@ ExactScaffold radial_scaffold(const SiteDiagram& diagram, const std::vector<Site
                               const std::vector<std::vector<QPlane>>* constraints = nullptr,
                               std::vector<int>* failed_cells = nullptr);
 
+// The centre kernel K(C) of `cell` (see radial_scaffold above) cut by `extra` (value < 0 wanted): the closed
+// polytope of centres keeping every centre corner non-negative; its interior holds the valid centres. `site` orders
+// the clips (the half-spaces it violates first, so an empty kernel shows early). Exact.
+ConvexPolytope centre_kernel(const ConvexPolytope& cell, const std::vector<QPlane>& extra, const QPoint& site);
+
 HexMesh to_hex_mesh(const ExactScaffold& scaffold);
 
 }  // namespace hexref::scaffold
