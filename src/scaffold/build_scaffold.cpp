@@ -1,9 +1,8 @@
 #include "scaffold/build_scaffold.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <array>
+#include <cmath>
 #include <map>
 #include <set>
 #include <string>
@@ -82,21 +81,29 @@ class Candidates {
   int last_object() const { return out_object_; }
 
   // The pole nearest a triangle: the largest-radius usable inner maximum on one of its vertices' samples; else
-  // the usable inner maximum of the object nearest the triangle's centroid.
-  bool near_triangle(int k, uint32_t triangle, const std::set<Key>& used, Vec3& out) {
+  // the usable inner maximum of the object nearest the triangle's centroid. With `cell`, only maxima strictly
+  // inside that cell count (so that the new site really splits it); false when there is none.
+  bool near_triangle(int k, uint32_t triangle, const std::set<Key>& used, Vec3& out, const SiteCell* cell = nullptr) {
     const Tri& tri = objects_[k].mesh.triangles[triangle];
+    auto in_cell = [&](uint32_t t) {
+      if (!cell) return true;
+      const Vec3 p = position(t);
+      for (int a = 0; a < 3; ++a)
+        if (p[a] < cell->bounds.lo[a] || p[a] > cell->bounds.hi[a]) return false;
+      return strictly_inside(*cell, to_q(p));
+    };
     int64_t best = -1;
     for (uint32_t v : tri)
       for (uint32_t t : incident_[vertex_sample_[k][v]])
-        if ((best < 0 || radius2(t) > radius2(static_cast<uint32_t>(best))) && usable(t, k, used)) best = t;
+        if ((best < 0 || radius2(t) > radius2(static_cast<uint32_t>(best))) && usable(t, k, used) && in_cell(t)) best = t;
     if (best >= 0) return out = position(static_cast<uint32_t>(best)), true;
     const auto& m = objects_[k].mesh;
     const Vec3 c = (1.0 / 3) * (m.vertices[tri[0]] + m.vertices[tri[1]] + m.vertices[tri[2]]);
-    std::vector<uint32_t> order = by_object_[k];
-    std::stable_sort(order.begin(), order.end(),
-                     [&](uint32_t a, uint32_t b) { return norm(position(a) - c) < norm(position(b) - c); });
-    for (uint32_t t : order)
-      if (usable(t, k, used)) return out = position(t), true;
+    std::vector<std::pair<double, uint32_t>> order;
+    for (uint32_t t : by_object_[k]) order.push_back({norm(position(t) - c), t});
+    std::sort(order.begin(), order.end());
+    for (const auto& [d, t] : order)
+      if (usable(t, k, used) && in_cell(t)) return out = position(t), true;
     return false;
   }
 
@@ -118,6 +125,19 @@ class Candidates {
     return inside_[t] == 1;
   }
 };
+
+// Every surface vertex with its squared distance to the nearest site (double; guides the split choice only).
+std::vector<std::pair<Vec3, double>> nearest_site_distances(const std::vector<SurfaceObject>& objects,
+                                                            const std::vector<Site>& sites) {
+  std::vector<std::pair<Vec3, double>> out;
+  for (const auto& o : objects)
+    for (const Vec3& v : o.mesh.vertices) {
+      double best = HUGE_VAL;
+      for (const Site& s : sites) best = std::min(best, dot(v - s.position, v - s.position));
+      out.push_back({v, best});
+    }
+  return out;
+}
 
 // A deterministic offset in [-1, 1] (splitmix64 of the site, attempt and axis).
 double jitter(uint64_t site, uint64_t attempt, uint64_t axis) {
@@ -196,23 +216,22 @@ VoronoiScaffold build_voronoi_scaffold(const std::vector<SurfaceObject>& objects
     std::vector<int> no_centre_cells, no_centre;
     out.scaffold = radial_scaffold(out.diagram, out.sites, &constraints, &no_centre_cells);
     std::vector<Site> split_sites;  // for Conflict and Centre cells (site_choice.h)
+    std::vector<std::pair<Vec3, double>> surface;  // computed when a cell needs it
     int troubles[3] = {0, 0, 0};
     for (int c : no_centre_cells) {
       if (failing[c]) continue;
       const QPoint site = to_q(out.sites[c].position);
-      std::vector<QPoint> patch;
+      if (surface.empty()) surface = nearest_site_distances(objects, out.sites);
+      SplitContext context{{}, &surface};
       for (const TriangleRef& r : contents.triangles[c])
-        for (uint32_t v : objects[r.object].mesh.triangles[r.triangle]) patch.push_back(to_q(objects[r.object].mesh.vertices[v]));
-      const CellDiagnosis d = diagnose_cell(out.diagram.cells[c].polytope, constraints[c], site, patch);
+        for (uint32_t v : objects[r.object].mesh.triangles[r.triangle]) context.patch.push_back(objects[r.object].mesh.vertices[v]);
+      const CellDiagnosis d = diagnose_cell(out.diagram.cells[c].polytope, constraints[c], site, context);
       ++troubles[static_cast<int>(d.trouble)];
-      if (std::getenv("SCAFFOLD_DIAG")) {
-        const Box3& b = out.diagram.cells[c].bounds;
+      if (d.trouble == CellTrouble::Conflict && d.violated >= 0 && !d.far_end_cut) {
         int own = 0;
-        for (const TriangleRef& r : contents.triangles[c]) own += r.object == out.sites[c].object;
-        std::fprintf(stderr, "DIAG cell %d ext %d trouble %s own %d diag %.3g |s-h| %.3g h_region %d\n", c,
-                     (int)out.sites[c].exterior, cell_trouble_name(d.trouble), own, norm(b.hi - b.lo),
-                     d.trouble == CellTrouble::Star ? 0.0 : norm(to_double(d.split_point) - out.sites[c].position),
-                     d.trouble == CellTrouble::Star ? 9 : site_region(objects, to_double(d.split_point)));
+        for (const TriangleRef& r : contents.triangles[c])
+          if (r.object == out.sites[c].object && own++ == d.violated) failures.push_back({c, r.object, r.triangle, false});
+        continue;
       }
       if (d.trouble != CellTrouble::Star) {
         const Vec3 p = to_double(d.split_point);
@@ -254,6 +273,25 @@ VoronoiScaffold build_voronoi_scaffold(const std::vector<SurfaceObject>& objects
     }
     for (const AcceptanceFailure& f : failures) {
       Vec3 p;
+      const SiteCell& cell = out.diagram.cells[f.cell];
+      if (candidates.near_triangle(f.object, f.triangle, used, p, &cell)) {
+        used.insert(key_of(p));
+        out.sites.push_back({p, f.object});
+        ++stats.lateral_splits;
+        continue;
+      }
+      const SurfaceMesh& m = objects[f.object].mesh;
+      const Tri& t = m.triangles[f.triangle];
+      QPoint q;
+      if (star_split(cell, to_q(out.sites[f.cell].position), {m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]},
+                     objects, f.object, q) &&
+          site_region(objects, to_double(q)) == f.object) {
+        p = to_double(q);
+        used.insert(key_of(p));
+        out.sites.push_back({p, f.object});
+        ++stats.lateral_splits;
+        continue;
+      }
       if (!candidates.near_triangle(f.object, f.triangle, used, p))
         throw Error(ErrorKind::ScaffoldFailed, "lateral split (S19): object " + std::to_string(f.object + 1) +
                                                    " has no unused interior maximum left for cell " + std::to_string(f.cell));

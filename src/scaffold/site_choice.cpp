@@ -1,6 +1,7 @@
 #include "scaffold/site_choice.h"
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 #include "exact/ray_parity.h"
@@ -33,27 +34,34 @@ bool strictly_inside_polytope(const ConvexPolytope& cell, const QPoint& p) {
   return true;
 }
 
-// The Conflict split point (site_choice.h); `fallback` when no candidate keeps the patch on the site's side.
-QPoint far_end_split(const ConvexPolytope& cell, const QPoint& site, const std::vector<QPoint>& patch,
-                     const QPoint& fallback) {
-  std::vector<std::pair<double, uint32_t>> far;
-  const Vec3 s = to_double(site);
-  for (uint32_t v = 0; v < cell.vertices.size(); ++v) far.push_back({-norm(to_double(cell.vertices[v]) - s), v});
-  std::sort(far.begin(), far.end());
-  for (const mpq_class t : {mpq_class(9, 10), mpq_class(7, 10), mpq_class(1, 2)})
-    for (size_t i = 0; i < far.size() && i < 4; ++i) {
-      const QPoint e = rounded(site + t * (cell.vertices[far[i].second] - site));
-      if (e == site || !strictly_inside_polytope(cell, e)) continue;
-      const QPlane nearer_site = bisector(site, e);
-      bool keeps = true;
-      for (const QPoint& x : patch)
-        if (sgn(nearer_site.value(x)) >= 0) {
-          keeps = false;
+// The Conflict split point (site_choice.h); `centre` is K(C)'s vertex average, the fallback.
+QPoint conflict_split(const ConvexPolytope& cell, const QPoint& site, const QPoint& centre, const SplitContext& context,
+                      bool& cut) {
+  cut = false;
+  const Vec3 s = to_double(site), h = to_double(centre);
+  const double reach = norm(h - s);
+  if (!(reach > 0)) return centre;
+  const Vec3 u = (1 / reach) * (h - s);
+  double extent = -HUGE_VAL;
+  for (const Vec3& x : context.patch) extent = std::max(extent, dot(x - s, u));
+  if (context.patch.empty()) extent = 0;
+  for (double m : {0.05, 0.1, 0.2, 0.4}) {
+    const double b = std::max(extent, 0.0) + m * reach;
+    const Vec3 e = s + (2 * b) * u;
+    const QPoint q = to_q(e);
+    if (q == site || !strictly_inside_polytope(cell, q)) continue;
+    bool steals = false;
+    if (context.surface)
+      for (const auto& [x, d2] : *context.surface) {
+        const Vec3 d = x - e;
+        if (dot(d, d) <= d2) {
+          steals = true;
           break;
         }
-      if (keeps) return e;
-    }
-  return fallback;
+      }
+    if (!steals) return cut = true, q;
+  }
+  return centre;
 }
 
 }  // namespace
@@ -68,18 +76,48 @@ const char* cell_trouble_name(CellTrouble trouble) {
 }
 
 CellDiagnosis diagnose_cell(const ConvexPolytope& cell, const std::vector<QPlane>& star, const QPoint& site,
-                            const std::vector<QPoint>& patch) {
+                            const SplitContext& context) {
   CellDiagnosis d;
   if (star_kernel_empty(cell, star, site)) return d;
   const ConvexPolytope k = centre_kernel(cell, {}, site);
   if (solid(k)) {
     d.trouble = CellTrouble::Conflict;
-    d.split_point = far_end_split(cell, site, patch, rounded(vertex_average(k.vertices)));
+    const QPoint h = rounded(vertex_average(k.vertices));
+    d.split_point = conflict_split(cell, site, h, context, d.far_end_cut);
+    double worst = 0;
+    const Vec3 hd = to_double(h);
+    for (size_t i = 0; i < star.size(); ++i) {
+      const Vec3 n = to_double(star[i].n);
+      const double excess = (dot(n, hd) - star[i].d.get_d()) / norm(n);
+      if (sgn(star[i].value(h)) >= 0 && (d.violated < 0 || excess > worst)) worst = excess, d.violated = static_cast<int>(i);
+    }
   } else {
     d.trouble = CellTrouble::Centre;
     d.split_point = rounded(vertex_average(cell.vertices));
   }
   return d;
+}
+
+bool star_split(const SiteCell& cell, const QPoint& site, const std::array<Vec3, 3>& tri,
+                const std::vector<SurfaceObject>& objects, int object, QPoint& out) {
+  std::vector<QPoint> polygon = {to_q(tri[0]), to_q(tri[1]), to_q(tri[2])};
+  for (const QPlane& plane : cell.face_planes) {
+    polygon = clip_polygon(polygon, plane);
+    if (polygon.empty()) return false;
+  }
+  const Vec3 on = to_double(vertex_average(polygon));
+  const Vec3 n = cross(tri[1] - tri[0], tri[2] - tri[0]);
+  if (!(norm(n) > 0)) return false;
+  const Vec3 inward = (-1 / norm(n)) * n;
+  const double reach = norm(on - to_double(site));
+  for (double f : {0.1, 0.05, 0.02}) {
+    const QPoint q = to_q(on + (f * reach) * inward);
+    if (q == site || !strictly_inside(cell, q)) continue;
+    if (exact::side_of_closed_surface(objects[object].mesh, to_double(q)) != Sign::Negative) continue;
+    out = q;
+    return true;
+  }
+  return false;
 }
 
 int site_region(const std::vector<SurfaceObject>& objects, const Vec3& p) {

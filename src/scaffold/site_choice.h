@@ -5,17 +5,19 @@
 //             back-facing triangle;
 //   Conflict: the star kernel and the centre kernel K(C) (radial_scaffold.h) are both non-empty but disjoint: the
 //             cell is too long for its patch (measured on the real models: it reaches far out of the object, where
-//             K(C) lies, while the patch wants its centre under the surface). The far end is cut off: the new site
-//             is the point at 9/10, 7/10 or 1/2 of the way from the site to a cell vertex (farthest vertices
-//             first) such that every patch vertex stays strictly nearer the old site, so the old cell keeps its
-//             whole patch and shrinks towards it (the new cell takes none of it); if there is none, K(C)'s vertex
-//             average;
-//   Centre:   K(C) itself is empty or flat: the new site is the cell's vertex average.
+//             K(C) lies, while the patch wants its centre under the surface). The cell is cut just beyond its
+//             patch: with u the direction from the site to K(C)'s vertex average and b the patch's farthest
+//             extent along u, the new site is site + 2 (b + m) u, so its bisector is the plane at b + m across u
+//             (m = 1/20, 1/10, 1/5, 2/5 of the distance to K(C)'s centre, the first that qualifies): the old cell
+//             keeps its whole patch and loses the far end. A candidate also must not become the nearest site of
+//             any surface vertex (a heuristic in double: it would take triangles from a neighbour); if none
+//             qualifies, K(C)'s vertex average;//   Centre:   K(C) itself is empty or flat: the new site is the cell's vertex average.
 // A new site must lie strictly inside the cell (so that the cell really is split), differ from every site, and
 // lie strictly inside one object or strictly outside every object (site_region).
 //
 // Arithmetic: exact decisions; split points are vertex averages rounded to the nearest double.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -30,10 +32,24 @@ const char* cell_trouble_name(CellTrouble trouble);
 struct CellDiagnosis {
   CellTrouble trouble = CellTrouble::Star;
   QPoint split_point;  // Conflict and Centre: the proposed new site (rounded to doubles)
+  int violated = -1;   // Conflict: the star half-space K(C)'s vertex average violates most (index in `star`)
+  bool far_end_cut = false;  // Conflict: split_point cuts off the far end (else it is K(C)'s vertex average)
 };
-// `patch`: the vertices of every triangle meeting the cell (a Conflict split keeps them all on the site's side).
+// For the Conflict split: `patch`, the vertices of every triangle meeting the cell; `surface`, every surface vertex
+// with its squared distance to the nearest current site.
+struct SplitContext {
+  std::vector<Vec3> patch;
+  const std::vector<std::pair<Vec3, double>>* surface = nullptr;
+};
 CellDiagnosis diagnose_cell(const ConvexPolytope& cell, const std::vector<QPlane>& star, const QPoint& site,
-                            const std::vector<QPoint>& patch);
+                            const SplitContext& context);
+
+// A Star split point when no inner maximum lies in the cell: a point of the back-facing triangle `tri` inside the
+// closed cell (the vertex average of the triangle clipped to it), moved into the object along the triangle's inward
+// normal by 1/10, 1/20 or 1/50 of its distance to the site, the first strictly inside the cell and strictly inside
+// object `object`. False when there is none.
+bool star_split(const SiteCell& cell, const QPoint& site, const std::array<Vec3, 3>& tri,
+                const std::vector<SurfaceObject>& objects, int object, QPoint& out);
 
 // The object strictly containing p (0-based), -1 when p is strictly outside every object, -2 when p lies on a
 // surface (exact parity).
