@@ -236,7 +236,7 @@ VoronoiScaffold build_voronoi_scaffold(const std::vector<SurfaceObject>& objects
       if (d.trouble != CellTrouble::Star) {
         const Vec3 p = to_double(d.split_point);
         const int region = site_region(objects, p);
-        if (region != -2 && !(d.split_point == site) && strictly_inside(out.diagram.cells[c], d.split_point)) {
+        if (!(d.split_point == site) && strictly_inside(out.diagram.cells[c], d.split_point)) {
           used.insert(key_of(p));
           split_sites.push_back({p, region >= 0 ? region : out.sites[c].object, region < 0});
         } else {

@@ -4,13 +4,15 @@
 //   2. the simplified diagram: the Voronoi diagram of a few sites S*, one per object to start with, each an
 //      interior maximum of the distance to the samples (an inner Voronoi vertex of the sample diagram, the
 //      largest-radius one, inside the object by exact parity);
-//   3. the acceptance test A(S*) (site_acceptance.h) and the lateral split: every failing cell gets a new site,
-//      the inner maximum nearest the failing triangle (the pole of one of its vertices), and the diagram is
+//   3. the acceptance test A(S*) (site_acceptance.h) and the lateral split: a cell failing C-SEP' gets a new site,
+//      the inner maximum nearest the foreign triangle (its pole), inside the cell when there is one; the diagram is
 //      recomputed, at most `max_sites` sites in all;
 //   4. degeneracies (site_diagram.h count_degeneracies) resolved by a deterministic perturbation of the sites,
 //      re-checked, at most `max_perturbations` times;
-//   5. the radial scaffold (radial_scaffold.h): a cell with no centre giving positive corners also gets a new
-//      site (the unused inner maximum nearest its vertex average); then the invariants (scaffold_checks.h).
+//   5. the radial scaffold (radial_scaffold.h) with STAR as half-spaces on the centre: a cell with no valid
+//      centre is diagnosed (site_choice.h: empty star kernel, star kernel disjoint from K(C), or empty K(C)) and
+//      gets a new site strictly inside it (a pole or a point under a back-facing triangle, a cut just beyond its
+//      surface patch, or its vertex average); then the invariants (scaffold_checks.h).
 // Every bound hit throws Error(ScaffoldFailed) with the cell or triangle at fault.
 //
 // Arithmetic: decisions exact (see each part); candidate positions are rounded doubles.

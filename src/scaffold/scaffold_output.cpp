@@ -36,7 +36,9 @@ nlohmann::json scaffold_json(const VoronoiScaffold& s) {
   const ScaffoldStats& st = s.stats;
   nlohmann::json sites = nlohmann::json::array();
   for (const Site& site : s.sites)
-    sites.push_back({{"object", site.object + 1}, {"position", {site.position.x, site.position.y, site.position.z}}});
+    sites.push_back({{"object", site.object + 1},
+                     {"exterior", site.exterior},
+                     {"position", {site.position.x, site.position.y, site.position.z}}});
   nlohmann::json inv = nlohmann::json::array();
   for (const auto& r : s.invariants) inv.push_back(invariant_json(r));
   return {{"mode", "voronoi"},
@@ -53,6 +55,8 @@ nlohmann::json scaffold_json(const VoronoiScaffold& s) {
           {"scaffold_points", s.scaffold.points.size()},
           {"iterations", st.iterations},
           {"lateral_splits", st.lateral_splits},
+          {"centre_splits", st.centre_splits},
+          {"exterior_sites", st.exterior_sites},
           {"perturbations", st.perturbations},
           {"degeneracies_seen", st.degeneracies_seen},
           {"centres", {{"site", st.centres_site}, {"vertex_average", st.centres_vertex_average}, {"kernel", st.centres_kernel}}},

@@ -122,9 +122,7 @@ bool star_split(const SiteCell& cell, const QPoint& site, const std::array<Vec3,
 
 int site_region(const std::vector<SurfaceObject>& objects, const Vec3& p) {
   for (size_t k = 0; k < objects.size(); ++k) {
-    const Sign s = exact::side_of_closed_surface(objects[k].mesh, p);
-    if (s == Sign::Zero) return -2;
-    if (s == Sign::Negative) return static_cast<int>(k);
+    if (exact::side_of_closed_surface(objects[k].mesh, p) == Sign::Negative) return static_cast<int>(k);
   }
   return -1;
 }

@@ -1,8 +1,9 @@
 // Where a cell without a valid centre gets its new site (lateral split, S19/S20; spec/scaffold.md "Site choice").
 // The trouble is diagnosed exactly from the cell's own polytopes:
 //   Star:     no point of the cell sees every own triangle front-facing (the star kernel, the cell cut by the STAR
-//             half-spaces, is empty): the surface patch itself must be divided; the caller inserts the pole of a
-//             back-facing triangle;
+//             half-spaces, is empty): the surface patch itself must be divided at a triangle back-facing from the
+//             site: the caller inserts that triangle's pole if it lies in the cell, else the usable inner maximum
+//             in the cell nearest the triangle, else star_split's point under the triangle;
 //   Conflict: the star kernel and the centre kernel K(C) (radial_scaffold.h) are both non-empty but disjoint: the
 //             cell is too long for its patch (measured on the real models: it reaches far out of the object, where
 //             K(C) lies, while the patch wants its centre under the surface). The cell is cut just beyond its
@@ -11,9 +12,10 @@
 //             (m = 1/20, 1/10, 1/5, 2/5 of the distance to K(C)'s centre, the first that qualifies): the old cell
 //             keeps its whole patch and loses the far end. A candidate also must not become the nearest site of
 //             any surface vertex (a heuristic in double: it would take triangles from a neighbour); if none
-//             qualifies, K(C)'s vertex average;//   Centre:   K(C) itself is empty or flat: the new site is the cell's vertex average.
-// A new site must lie strictly inside the cell (so that the cell really is split), differ from every site, and
-// lie strictly inside one object or strictly outside every object (site_region).
+//             qualifies, the caller splits laterally as for Star, at the triangle whose half-space K(C)'s vertex
+//             average violates most;//   Centre:   K(C) itself is empty or flat: the new site is the cell's vertex average.
+// A new site must lie strictly inside the cell (so that the cell really is split) and differ from every site; it
+// belongs to the object containing it, or, outside every object, to the split cell's object (Site::exterior).
 //
 // Arithmetic: exact decisions; split points are vertex averages rounded to the nearest double.
 #pragma once
@@ -46,13 +48,13 @@ CellDiagnosis diagnose_cell(const ConvexPolytope& cell, const std::vector<QPlane
 
 // A Star split point when no inner maximum lies in the cell: a point of the back-facing triangle `tri` inside the
 // closed cell (the vertex average of the triangle clipped to it), moved into the object along the triangle's inward
-// normal by 1/10, 1/20 or 1/50 of its distance to the site, the first strictly inside the cell and strictly inside
-// object `object`. False when there is none.
+// normal by 1/10, 1/20 or 1/50 of its distance to the site, the first strictly inside the cell and inside object
+// `object`. False when there is none.
 bool star_split(const SiteCell& cell, const QPoint& site, const std::array<Vec3, 3>& tri,
                 const std::vector<SurfaceObject>& objects, int object, QPoint& out);
 
-// The object strictly containing p (0-based), -1 when p is strictly outside every object, -2 when p lies on a
-// surface (exact parity).
+// The object containing p (0-based), or -1 when p is outside every object: exact ray parity with symbolic
+// perturbation (exact/ray_parity.h), so a point on a surface gets the side of its perturbation.
 int site_region(const std::vector<SurfaceObject>& objects, const Vec3& p);
 
 // p strictly inside the closed cell's interior (every face half-space strictly).

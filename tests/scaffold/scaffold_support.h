@@ -19,9 +19,11 @@ inline std::vector<SurfaceObject> objects_of(const std::vector<SurfaceMesh>& mes
   return prepare_objects(std::move(files)).objects;
 }
 
-// SCAFFOLD_TRACE=1 prints the builder's progress lines with elapsed seconds.
+// SCAFFOLD_TRACE=1 prints the builder's progress lines with elapsed seconds; SCAFFOLD_MAX_SITES=N overrides the
+// site bound (for experiments).
 inline ScaffoldOptions traced() {
   ScaffoldOptions o;
+  if (const char* n = std::getenv("SCAFFOLD_MAX_SITES")) o.max_sites = std::atoi(n);
   if (std::getenv("SCAFFOLD_TRACE")) {
     const auto start = std::chrono::steady_clock::now();
     o.progress = [start](const std::string& line) {

@@ -1,0 +1,70 @@
+// The split-site choice for cells without a valid centre (site_choice.h): the diagnosis on hand-made cells, and a
+// generated input that the former choice (a pole anywhere, a 400-plane cap on the kernel search) could not
+// build within 200 sites.
+#include "scaffold/site_choice.h"
+
+#include <gtest/gtest.h>
+
+#include "examples/generators.h"
+#include "scaffold/build_scaffold.h"
+#include "scaffold/site_acceptance.h"
+#include "scaffold_support.h"
+
+namespace hexref::scaffold {
+namespace {
+
+using testing::domain_of;
+using testing::objects_of;
+
+const Box3 kUnit{{0, 0, 0}, {1, 1, 1}};
+
+SiteCell unit_cell() { return site_diagram({{{0.5, 0.5, 0.5}, 0}}, kUnit).cells[0]; }
+
+TEST(SiteChoice, OpposingHalfSpacesGiveAnEmptyStarKernel) {
+  // x < 0.2 and x > 0.8 at once: no centre sees both triangles front-facing.
+  const SiteCell cell = unit_cell();
+  const std::vector<QPlane> star = {{to_q({1, 0, 0}), mpq_class(1, 5)}, {to_q({-1, 0, 0}), mpq_class(-4, 5)}};
+  EXPECT_EQ(diagnose_cell(cell.polytope, star, to_q({0.5, 0.5, 0.5}), {}).trouble, CellTrouble::Star);
+}
+
+TEST(SiteChoice, StarKernelAwayFromTheCentreKernelIsAConflict) {
+  // The patch wants its centre in the corner x, y, z < 0.05; the cube's hexes want it near the middle.
+  const SiteCell cell = unit_cell();
+  const std::vector<QPlane> star = {{to_q({1, 0, 0}), mpq_class(1, 20)}, {to_q({0, 1, 0}), mpq_class(1, 20)},
+                                    {to_q({0, 0, 1}), mpq_class(1, 20)}};
+  const QPoint site = to_q({0.02, 0.02, 0.02});
+  SplitContext context;
+  context.patch = {{0.01, 0.01, 0.01}, {0.05, 0.01, 0.01}, {0.01, 0.05, 0.01}};
+  const CellDiagnosis d = diagnose_cell(cell.polytope, star, site, context);
+  ASSERT_EQ(d.trouble, CellTrouble::Conflict);
+  ASSERT_TRUE(d.far_end_cut);
+  EXPECT_TRUE(strictly_inside(cell, d.split_point));
+  // The old site keeps every patch vertex: each is strictly nearer to it than to the new site.
+  const QPlane nearer_site = bisector(site, d.split_point);
+  for (const Vec3& x : context.patch) EXPECT_LT(sgn(nearer_site.value(to_q(x))), 0);
+}
+
+TEST(SiteChoice, SiteRegionIsExact) {
+  const auto objects = objects_of({examples::icosphere({0, 0, 0}, 0.5, 1), examples::icosphere({2, 0, 0}, 0.5, 1)});
+  EXPECT_EQ(site_region(objects, {0, 0, 0}), 0);
+  EXPECT_EQ(site_region(objects, {2, 0.01, 0}), 1);
+  EXPECT_EQ(site_region(objects, {1, 0, 0}), -1);
+}
+
+TEST(SiteChoice, CoarseThickToriBuildWithEveryInvariant) {
+  // Two coarse, thick tori side by side (the property test's hardest shapes): before the split sites were taken
+  // inside the failing cell this ran into the 200-site bound (scaffold-failed).
+  const auto objects = objects_of({examples::torus({0.011, 0.017, 0.003}, 0.4, 0.18, 12, 7),
+                                   examples::torus({1.261, 0.017, 0.003}, 0.42, 0.17, 14, 8)});
+  const VoronoiScaffold s = build_voronoi_scaffold(objects, domain_of(objects), testing::traced());
+  for (const auto& r : s.invariants) EXPECT_TRUE(r.ok()) << r.id;
+  EXPECT_EQ(s.invariants.size(), 7u);
+  // Recomputed here rather than read from the builder: both separations and the star test.
+  EXPECT_TRUE(check_site_separation(objects, s.diagram, s.sites).ok());
+  EXPECT_TRUE(check_star(objects, s.diagram, s.sites, s.scaffold.centres).ok());
+  for (const Site& site : s.sites) EXPECT_EQ(site_region(objects, site.position), site.exterior ? -1 : site.object);
+  EXPECT_GE(s.stats.sites_per_object[0], 3);  // a torus is never star-shaped from one point
+}
+
+}  // namespace
+}  // namespace hexref::scaffold
