@@ -244,7 +244,7 @@ VoronoiScaffold build_voronoi_scaffold(const std::vector<SurfaceObject>& objects
         }
         continue;
       }
-      // The star kernel is empty, so the site itself sees some own triangle from behind: split at its pole.
+      // The star kernel is empty, so the site itself sees some own triangle from behind: split there (below).
       bool star_failure = false;
       for (const TriangleRef& r : contents.triangles[c]) {
         if (r.object != out.sites[c].object) continue;

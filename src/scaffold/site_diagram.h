@@ -14,8 +14,8 @@ namespace hexref::scaffold {
 struct Site {
   Vec3 position;
   int object = 0;  // 0-based
-  // Outside every object (a split site for a cell reaching out of its object, site_choice.h); it still belongs to
-  // `object`'s region of the partition. False: inside `object` (exact parity, exact/ray_parity.h).
+  // Outside every object (a split site for a cell reaching out of its object, site_choice.h), labelled with the
+  // object of the cell it split. False: inside `object` (exact parity, exact/ray_parity.h).
   bool exterior = false;
 };
 
