@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "exact/ray_parity.h"
+#include "invariants/mesh_invariants.h"
 #include "scaffold/sample_partition.h"
 #include "scaffold/scaffold_checks.h"
 #include "scaffold/site_acceptance.h"
@@ -148,6 +149,20 @@ double jitter(uint64_t site, uint64_t attempt, uint64_t axis) {
   return static_cast<double>(z >> 11) / static_cast<double>(1ull << 52) - 1.0;
 }
 
+// Moves every site (or those marked in `only`) by 1e-7 * L * 2^scale along splitmix64 offsets (seeded by `seed`), keeping a site in place if the
+// move would change its region (its object, or outside every object).
+void perturb_sites(std::vector<Site>& sites, const std::vector<SurfaceObject>& objects, const Box3& box, int scale,
+                   uint64_t seed, const std::vector<bool>* only = nullptr) {
+  const double delta = 1e-7 * box.longest_side() * static_cast<double>(1 << scale);
+  for (size_t i = 0; i < sites.size(); ++i) {
+    if (only && !(*only)[i]) continue;
+    Vec3 moved = sites[i].position;
+    for (int a = 0; a < 3; ++a) moved[a] += delta * jitter(i, seed, a);
+    if (strictly_inside_box(moved, box) && site_region(objects, moved) == (sites[i].exterior ? -1 : sites[i].object))
+      sites[i].position = moved;
+  }
+}
+
 // The diagram of `sites`, perturbing them (in place) while it has degeneracies.
 SiteDiagram simple_diagram(std::vector<Site>& sites, const std::vector<SurfaceObject>& objects, const Box3& box,
                            const ScaffoldOptions& options, ScaffoldStats& stats) {
@@ -159,14 +174,7 @@ SiteDiagram simple_diagram(std::vector<Site>& sites, const std::vector<SurfaceOb
     if (attempt == options.max_perturbations)
       throw Error(ErrorKind::ScaffoldFailed, "site diagram (S13/S20): " + std::to_string(degenerate) +
                                                  " degenerate vertices remain after " + std::to_string(attempt) + " perturbations");
-    const double delta = 1e-7 * box.longest_side() * static_cast<double>(1 << attempt);
-    for (size_t i = 0; i < sites.size(); ++i) {
-      Vec3 moved = sites[i].position;
-      for (int a = 0; a < 3; ++a) moved[a] += delta * jitter(i, attempt, a);
-      if (strictly_inside_box(moved, box) &&
-          site_region(objects, moved) == (sites[i].exterior ? -1 : sites[i].object))
-        sites[i].position = moved;
-    }
+    perturb_sites(sites, objects, box, attempt, attempt);
     ++stats.perturbations;
   }
 }
@@ -201,6 +209,7 @@ VoronoiScaffold build_voronoi_scaffold(const std::vector<SurfaceObject>& objects
   };
   say("samples " + std::to_string(stats.samples) + " (" + std::to_string(stats.samples_added) + " added), " +
       std::to_string(stats.delaunay_tets) + " Delaunay tetrahedra");
+  int rounding_perturbations = 0;
   for (;;) {
     ++stats.iterations;
     out.diagram = simple_diagram(out.sites, objects, box, options, stats);
@@ -265,7 +274,28 @@ VoronoiScaffold build_voronoi_scaffold(const std::vector<SurfaceObject>& objects
         " separation, " + std::to_string(troubles[0]) + " star (empty star kernel), " + std::to_string(troubles[1]) +
         " conflict (star kernel misses K(C)), " + std::to_string(troubles[2]) + " centre (empty K(C)); " +
         std::to_string(no_centre.size()) + " split at the nearest interior maximum");
-    if (failures.empty() && no_centre.empty() && split_sites.empty()) break;
+    if (failures.empty() && no_centre.empty() && split_sites.empty()) {
+      // The scaffold is written in doubles: a corner positive only in rationals (a nearly flat cell vertex) would
+      // invert there, so the rounded hexes are checked too (exact orient on the doubles) and the sites perturbed.
+      const HexMesh rounded_mesh = to_hex_mesh(out.scaffold);
+      const InvariantReport rounded = check_jacobians(rounded_mesh);
+      if (rounded.ok()) break;
+      std::vector<bool> inverted(out.sites.size(), false);  // the cells owning an inverted hex
+      const std::vector<int8_t> bad = nonpositive_corners(rounded_mesh);
+      for (size_t h = 0; h < bad.size(); ++h)
+        if (bad[h] >= 0) inverted[out.scaffold.cell[h]] = true;
+      if (rounding_perturbations == options.max_perturbations)
+        throw Error(ErrorKind::ScaffoldFailed, "radial scaffold (S20): " + std::to_string(rounded.violations) +
+                                                   " hex corners invert when rounded to doubles after " +
+                                                   std::to_string(rounding_perturbations) + " perturbations" +
+                                                   (rounded.examples.empty() ? "" : " (" + rounded.examples[0].detail + ")"));
+      say("iteration " + std::to_string(stats.iterations) + ": " + std::to_string(rounded.violations) +
+          " corners invert in doubles; perturbing their cells' sites");
+      perturb_sites(out.sites, objects, box, rounding_perturbations, 16 + rounding_perturbations, &inverted);
+      ++rounding_perturbations;
+      ++stats.perturbations;
+      continue;
+    }
     for (const Site& s : split_sites) {
       out.sites.push_back(s);
       ++stats.centre_splits;
