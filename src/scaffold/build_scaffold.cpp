@@ -2,15 +2,18 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 #include <set>
 #include <string>
 
 #include "core/error.h"
 #include "exact/ray_parity.h"
+#include "invariants/mesh_invariants.h"
 #include "scaffold/sample_partition.h"
 #include "scaffold/scaffold_checks.h"
 #include "scaffold/site_acceptance.h"
+#include "scaffold/site_choice.h"
 
 namespace hexref::scaffold {
 
@@ -79,21 +82,29 @@ class Candidates {
   int last_object() const { return out_object_; }
 
   // The pole nearest a triangle: the largest-radius usable inner maximum on one of its vertices' samples; else
-  // the usable inner maximum of the object nearest the triangle's centroid.
-  bool near_triangle(int k, uint32_t triangle, const std::set<Key>& used, Vec3& out) {
+  // the usable inner maximum of the object nearest the triangle's centroid. With `cell`, only maxima strictly
+  // inside that cell count (so that the new site really splits it); false when there is none.
+  bool near_triangle(int k, uint32_t triangle, const std::set<Key>& used, Vec3& out, const SiteCell* cell = nullptr) {
     const Tri& tri = objects_[k].mesh.triangles[triangle];
+    auto in_cell = [&](uint32_t t) {
+      if (!cell) return true;
+      const Vec3 p = position(t);
+      for (int a = 0; a < 3; ++a)
+        if (p[a] < cell->bounds.lo[a] || p[a] > cell->bounds.hi[a]) return false;
+      return strictly_inside(*cell, to_q(p));
+    };
     int64_t best = -1;
     for (uint32_t v : tri)
       for (uint32_t t : incident_[vertex_sample_[k][v]])
-        if ((best < 0 || radius2(t) > radius2(static_cast<uint32_t>(best))) && usable(t, k, used)) best = t;
+        if ((best < 0 || radius2(t) > radius2(static_cast<uint32_t>(best))) && usable(t, k, used) && in_cell(t)) best = t;
     if (best >= 0) return out = position(static_cast<uint32_t>(best)), true;
     const auto& m = objects_[k].mesh;
     const Vec3 c = (1.0 / 3) * (m.vertices[tri[0]] + m.vertices[tri[1]] + m.vertices[tri[2]]);
-    std::vector<uint32_t> order = by_object_[k];
-    std::stable_sort(order.begin(), order.end(),
-                     [&](uint32_t a, uint32_t b) { return norm(position(a) - c) < norm(position(b) - c); });
-    for (uint32_t t : order)
-      if (usable(t, k, used)) return out = position(t), true;
+    std::vector<std::pair<double, uint32_t>> order;
+    for (uint32_t t : by_object_[k]) order.push_back({norm(position(t) - c), t});
+    std::sort(order.begin(), order.end());
+    for (const auto& [d, t] : order)
+      if (usable(t, k, used) && in_cell(t)) return out = position(t), true;
     return false;
   }
 
@@ -116,6 +127,19 @@ class Candidates {
   }
 };
 
+// Every surface vertex with its squared distance to the nearest site (double; guides the split choice only).
+std::vector<std::pair<Vec3, double>> nearest_site_distances(const std::vector<SurfaceObject>& objects,
+                                                            const std::vector<Site>& sites) {
+  std::vector<std::pair<Vec3, double>> out;
+  for (const auto& o : objects)
+    for (const Vec3& v : o.mesh.vertices) {
+      double best = HUGE_VAL;
+      for (const Site& s : sites) best = std::min(best, dot(v - s.position, v - s.position));
+      out.push_back({v, best});
+    }
+  return out;
+}
+
 // A deterministic offset in [-1, 1] (splitmix64 of the site, attempt and axis).
 double jitter(uint64_t site, uint64_t attempt, uint64_t axis) {
   uint64_t z = site * 0x9E3779B97F4A7C15ull + attempt * 0xBF58476D1CE4E5B9ull + axis * 0x94D049BB133111EBull + 1;
@@ -123,6 +147,20 @@ double jitter(uint64_t site, uint64_t attempt, uint64_t axis) {
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   z ^= z >> 31;
   return static_cast<double>(z >> 11) / static_cast<double>(1ull << 52) - 1.0;
+}
+
+// Moves every site (or those marked in `only`) by 1e-7 * L * 2^scale along splitmix64 offsets (seeded by `seed`), keeping a site in place if the
+// move would change its region (its object, or outside every object).
+void perturb_sites(std::vector<Site>& sites, const std::vector<SurfaceObject>& objects, const Box3& box, int scale,
+                   uint64_t seed, const std::vector<bool>* only = nullptr) {
+  const double delta = 1e-7 * box.longest_side() * static_cast<double>(1 << scale);
+  for (size_t i = 0; i < sites.size(); ++i) {
+    if (only && !(*only)[i]) continue;
+    Vec3 moved = sites[i].position;
+    for (int a = 0; a < 3; ++a) moved[a] += delta * jitter(i, seed, a);
+    if (strictly_inside_box(moved, box) && site_region(objects, moved) == (sites[i].exterior ? -1 : sites[i].object))
+      sites[i].position = moved;
+  }
 }
 
 // The diagram of `sites`, perturbing them (in place) while it has degeneracies.
@@ -136,14 +174,7 @@ SiteDiagram simple_diagram(std::vector<Site>& sites, const std::vector<SurfaceOb
     if (attempt == options.max_perturbations)
       throw Error(ErrorKind::ScaffoldFailed, "site diagram (S13/S20): " + std::to_string(degenerate) +
                                                  " degenerate vertices remain after " + std::to_string(attempt) + " perturbations");
-    const double delta = 1e-7 * box.longest_side() * static_cast<double>(1 << attempt);
-    for (size_t i = 0; i < sites.size(); ++i) {
-      Vec3 moved = sites[i].position;
-      for (int a = 0; a < 3; ++a) moved[a] += delta * jitter(i, attempt, a);
-      if (strictly_inside_box(moved, box) &&
-          exact::side_of_closed_surface(objects[sites[i].object].mesh, moved) == Sign::Negative)
-        sites[i].position = moved;
-    }
+    perturb_sites(sites, objects, box, attempt, attempt);
     ++stats.perturbations;
   }
 }
@@ -178,6 +209,7 @@ VoronoiScaffold build_voronoi_scaffold(const std::vector<SurfaceObject>& objects
   };
   say("samples " + std::to_string(stats.samples) + " (" + std::to_string(stats.samples_added) + " added), " +
       std::to_string(stats.delaunay_tets) + " Delaunay tetrahedra");
+  int rounding_perturbations = 0;
   for (;;) {
     ++stats.iterations;
     out.diagram = simple_diagram(out.sites, objects, box, options, stats);
@@ -192,9 +224,36 @@ VoronoiScaffold build_voronoi_scaffold(const std::vector<SurfaceObject>& objects
     const auto constraints = star_constraints(objects, out.diagram, out.sites, contents);
     std::vector<int> no_centre_cells, no_centre;
     out.scaffold = radial_scaffold(out.diagram, out.sites, &constraints, &no_centre_cells);
+    std::vector<Site> split_sites;  // for Conflict and Centre cells (site_choice.h)
+    std::vector<std::pair<Vec3, double>> surface;  // computed when a cell needs it
+    int troubles[3] = {0, 0, 0};
     for (int c : no_centre_cells) {
       if (failing[c]) continue;
       const QPoint site = to_q(out.sites[c].position);
+      if (surface.empty()) surface = nearest_site_distances(objects, out.sites);
+      SplitContext context{{}, &surface};
+      for (const TriangleRef& r : contents.triangles[c])
+        for (uint32_t v : objects[r.object].mesh.triangles[r.triangle]) context.patch.push_back(objects[r.object].mesh.vertices[v]);
+      const CellDiagnosis d = diagnose_cell(out.diagram.cells[c].polytope, constraints[c], site, context);
+      ++troubles[static_cast<int>(d.trouble)];
+      if (d.trouble == CellTrouble::Conflict && d.violated >= 0 && !d.far_end_cut) {
+        int own = 0;
+        for (const TriangleRef& r : contents.triangles[c])
+          if (r.object == out.sites[c].object && own++ == d.violated) failures.push_back({c, r.object, r.triangle, false});
+        continue;
+      }
+      if (d.trouble != CellTrouble::Star) {
+        const Vec3 p = to_double(d.split_point);
+        const int region = site_region(objects, p);
+        if (!(d.split_point == site) && strictly_inside(out.diagram.cells[c], d.split_point)) {
+          used.insert(key_of(p));
+          split_sites.push_back({p, region >= 0 ? region : out.sites[c].object, region < 0});
+        } else {
+          no_centre.push_back(c);
+        }
+        continue;
+      }
+      // The star kernel is empty, so the site itself sees some own triangle from behind: split there (below).
       bool star_failure = false;
       for (const TriangleRef& r : contents.triangles[c]) {
         if (r.object != out.sites[c].object) continue;
@@ -212,11 +271,57 @@ VoronoiScaffold build_voronoi_scaffold(const std::vector<SurfaceObject>& objects
     for (const AcceptanceFailure& f : failures) separation_failures += f.separation;
     say("iteration " + std::to_string(stats.iterations) + ": " + std::to_string(out.sites.size()) + " sites, " +
         std::to_string(out.scaffold.hexes.size()) + " hexes; cells failing: " + std::to_string(separation_failures) +
-        " separation, " + std::to_string(failures.size() - separation_failures) + " star, " +
-        std::to_string(no_centre.size()) + " without a valid centre");
-    if (failures.empty() && no_centre.empty()) break;
+        " separation, " + std::to_string(troubles[0]) + " star (empty star kernel), " + std::to_string(troubles[1]) +
+        " conflict (star kernel misses K(C)), " + std::to_string(troubles[2]) + " centre (empty K(C)); " +
+        std::to_string(no_centre.size()) + " split at the nearest interior maximum");
+    if (failures.empty() && no_centre.empty() && split_sites.empty()) {
+      // The scaffold is written in doubles: a corner positive only in rationals (a nearly flat cell vertex) would
+      // invert there, so the rounded hexes are checked too (exact orient on the doubles) and the sites perturbed.
+      const HexMesh rounded_mesh = to_hex_mesh(out.scaffold);
+      const InvariantReport rounded = check_jacobians(rounded_mesh);
+      if (rounded.ok()) break;
+      std::vector<bool> inverted(out.sites.size(), false);  // the cells owning an inverted hex
+      const std::vector<int8_t> bad = nonpositive_corners(rounded_mesh);
+      for (size_t h = 0; h < bad.size(); ++h)
+        if (bad[h] >= 0) inverted[out.scaffold.cell[h]] = true;
+      if (rounding_perturbations == options.max_perturbations)
+        throw Error(ErrorKind::ScaffoldFailed, "radial scaffold (S20): " + std::to_string(rounded.violations) +
+                                                   " hex corners invert when rounded to doubles after " +
+                                                   std::to_string(rounding_perturbations) + " perturbations" +
+                                                   (rounded.examples.empty() ? "" : " (" + rounded.examples[0].detail + ")"));
+      say("iteration " + std::to_string(stats.iterations) + ": " + std::to_string(rounded.violations) +
+          " corners invert in doubles; perturbing their cells' sites");
+      perturb_sites(out.sites, objects, box, rounding_perturbations, 16 + rounding_perturbations, &inverted);
+      ++rounding_perturbations;
+      ++stats.perturbations;
+      continue;
+    }
+    for (const Site& s : split_sites) {
+      out.sites.push_back(s);
+      ++stats.centre_splits;
+      stats.exterior_sites += s.exterior;
+    }
     for (const AcceptanceFailure& f : failures) {
       Vec3 p;
+      const SiteCell& cell = out.diagram.cells[f.cell];
+      if (candidates.near_triangle(f.object, f.triangle, used, p, &cell)) {
+        used.insert(key_of(p));
+        out.sites.push_back({p, f.object});
+        ++stats.lateral_splits;
+        continue;
+      }
+      const SurfaceMesh& m = objects[f.object].mesh;
+      const Tri& t = m.triangles[f.triangle];
+      QPoint q;
+      if (star_split(cell, to_q(out.sites[f.cell].position), {m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]},
+                     objects, f.object, q) &&
+          site_region(objects, to_double(q)) == f.object) {
+        p = to_double(q);
+        used.insert(key_of(p));
+        out.sites.push_back({p, f.object});
+        ++stats.lateral_splits;
+        continue;
+      }
       if (!candidates.near_triangle(f.object, f.triangle, used, p))
         throw Error(ErrorKind::ScaffoldFailed, "lateral split (S19): object " + std::to_string(f.object + 1) +
                                                    " has no unused interior maximum left for cell " + std::to_string(f.cell));
@@ -236,7 +341,7 @@ VoronoiScaffold build_voronoi_scaffold(const std::vector<SurfaceObject>& objects
     if (static_cast<int>(out.sites.size()) > options.max_sites) {
       if (failures.empty())
         throw Error(ErrorKind::ScaffoldFailed, "site insertion (S19/S20) reached " + std::to_string(options.max_sites) +
-                                                   " sites and cell " + std::to_string(no_centre.front()) +
+                                                   " sites and cell " + std::to_string(no_centre_cells.front()) +
                                                    " still has no centre keeping every hex corner positive");
       const AcceptanceFailure& f = failures.front();
       throw Error(ErrorKind::ScaffoldFailed,
