@@ -2,13 +2,15 @@
 //  - any valid scene (one shape, 2-3 disjoint ones, nested ones) meshed on a random skewed 2x2x2 block scaffold of
 //    its domain (random inner vertices, block orientations and vertex ids) keeps every invariant of the full check;
 //  - random side-by-side scenes meshed on their own Voronoi scaffold, when it builds (the site bound is kept low so
-//    ctest stays fast; the refusal is then the named scaffold-failed), keep every invariant of the full check.
+//    ctest stays fast; the refusal is then the named scaffold-failed) and its blocks pass I-SCAF-SJ (as the CLI
+//    requires), keep every invariant of the full check.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
 #include <memory>
 
 #include "../tests/subdivide/block_scaffold.h"
+#include "scaffold/block_quality.h"
 #include "scaffold/build_scaffold.h"
 #include "support/scene_gen.h"
 
@@ -63,11 +65,19 @@ RC_GTEST_PROP(ScaffoldMeshProperties, SideBySideScenesOnTheirVoronoiScaffoldKeep
   }
   RC_ASSERT(v.ok());
   const HexMesh rounded = scaffold::to_hex_mesh(v.scaffold);
+  if (!scaffold::check_block_quality(rounded).ok()) {  // the CLI refuses it too (auto: the cuboid instead)
+    RC_TAG("blocks too flat (I-SCAF-SJ)");
+    return;
+  }
   auto blocks = std::make_shared<HexScaffold>();
   blocks->points = rounded.vertices;
   blocks->hexes = rounded.hexes;
   const Meshed m = mesh_scene(scene, CheckLevel::Full, &domain, -1, -1, blocks);
   RC_TAG("meshed");
+  RC_LOG() << "inverted pieces " << m.result.final_split.inverted_pieces << ", levels raised " << m.result.levels_raised
+           << " (" << m.result.raise_reason << "), smoothing min SJ before " << m.result.smoothing.min_scaled_jacobian_before
+           << ", blocks " << m.result.scaffold_blocks << ", block levels " << m.result.block_levels << ", inverted "
+           << m.result.inverted << "\n";
   RC_ASSERT(m.result.scaffold_blocks == static_cast<int>(v.scaffold.hexes.size()));
   RC_ASSERT(failed(m.result) == std::string());
   RC_ASSERT(m.result.inverted == 0);

@@ -5,6 +5,7 @@
 #include "invariants/mesh_invariants.h"
 #include "io/atomic_file.h"
 #include "report/json_values.h"
+#include "scaffold/block_quality.h"
 #include "scaffold/build_scaffold.h"
 #include "scaffold/scaffold_checks.h"
 #include "scaffold/scaffold_output.h"
@@ -38,6 +39,12 @@ std::shared_ptr<const HexScaffold> voronoi_blocks(const PipelineInput& pin, nloh
   if (!jac.ok())
     throw Error(ErrorKind::ScaffoldFailed, "the Voronoi scaffold rounded to doubles has " + std::to_string(jac.violations) +
                                                " hexes with a non-positive corner (I-JAC)");
+  const InvariantReport quality = scaffold::check_block_quality(rounded);
+  section["block_quality"] = invariant_json(quality);
+  if (!quality.ok())
+    throw Error(ErrorKind::ScaffoldFailed, "the Voronoi scaffold has " + std::to_string(quality.violations) +
+                                               " block(s) too flat to subdivide (I-SCAF-SJ; " +
+                                               quality.examples.front().detail + ")");
   auto blocks = std::make_shared<HexScaffold>();
   blocks->points = rounded.vertices;
   blocks->hexes = rounded.hexes;
