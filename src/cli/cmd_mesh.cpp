@@ -9,6 +9,7 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/mesh_scaffold.h"
+#include "scaffold/build_scaffold.h"
 #include "cli/levelset_cli.h"
 #include "core/error.h"
 #include "input/domain.h"
@@ -23,6 +24,9 @@
 namespace hexref::cli {
 
 namespace {
+
+constexpr int kAutoMaxSites = 48;  // --scaffold auto's bound on the Voronoi site loop (S19)
+
 
 const std::vector<OptionSpec> kMeshOptions = with_level_set_options({
     {"-o", true, "output mesh: .vtu .vtk .msh .inp .mesh .hex"},
@@ -299,7 +303,9 @@ int cmd_mesh(const std::vector<std::string>& argv) {
   if (scaffold == "voronoi") {
     if (!args.has("--quiet") && ::isatty(2)) std::fprintf(stderr, "hexref: voronoi scaffold...\n");
     try {
-      pin.scaffold = voronoi_blocks(pin, scaffold_section);
+      // auto tries the Voronoi scaffold with a lower site bound: where it does not converge soon it rarely does at
+      // all (spec/scaffold.md), and the cuboid is waiting.
+      pin.scaffold = voronoi_blocks(pin, scaffold_section, scaffold_option == "auto" ? kAutoMaxSites : scaffold::ScaffoldOptions{}.max_sites);
     } catch (const Error& e) {
       // Asked for by name: the error stands. Chosen by auto: the cuboid start, said on the terminal and in the report.
       if (scaffold_option == "voronoi" || e.kind() != ErrorKind::ScaffoldFailed) throw;

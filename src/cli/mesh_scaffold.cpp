@@ -28,8 +28,10 @@ scaffold::VoronoiScaffold cuboid_scaffold(const Box3& box) {
 
 }  // namespace
 
-std::shared_ptr<const HexScaffold> voronoi_blocks(const PipelineInput& pin, nlohmann::json& section) {
-  const scaffold::VoronoiScaffold s = scaffold::build_voronoi_scaffold(pin.objects, pin.domain);
+std::shared_ptr<const HexScaffold> voronoi_blocks(const PipelineInput& pin, nlohmann::json& section, int max_sites) {
+  scaffold::ScaffoldOptions options;
+  options.max_sites = max_sites;
+  const scaffold::VoronoiScaffold s = scaffold::build_voronoi_scaffold(pin.objects, pin.domain, options);
   section = scaffold::scaffold_json(s);
   for (const auto& r : s.invariants)
     if (!r.ok()) throw Error(ErrorKind::ScaffoldFailed, "the Voronoi scaffold fails " + r.id + ": " + r.description);
