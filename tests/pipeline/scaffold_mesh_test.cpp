@@ -12,6 +12,7 @@
 #include "core/parallel.h"
 #include "examples/generators.h"
 #include "input/load_input.h"
+#include "io/surface_writers.h"
 #include "pipeline/mesh_pipeline.h"
 #include "scaffold/build_scaffold.h"
 #include "pipeline_support.h"
@@ -137,6 +138,40 @@ TEST(ScaffoldMesh, CliMeshesTwoObjectsOnTheirVoronoiScaffoldByDefault) {
   const testing::MeshRun n = testing::mesh_run({nested.string()}, dir / "n.vtu", {"--levels", "4"});
   ASSERT_EQ(n.result.exit_code, 0) << n.result.output;
   EXPECT_EQ(n.report["parameters"]["scaffold"], "cuboid");
+}
+
+// A coarse torus beside a star-shaped sphere (found by the meshing property): its Voronoi scaffold builds but two
+// blocks are nearly flat (I-SCAF-SJ). auto says so and meshes on the cuboid with every invariant; voronoi asked for
+// by name is refused with scaffold-failed and writes nothing.
+TEST(ScaffoldMesh, AutoFallsBackToTheCuboidWhenTheVoronoiScaffoldFails) {
+  namespace fs = std::filesystem;
+  const fs::path dir = testing::scratch_dir("scaffold_mesh_fallback");
+  SurfaceMesh star = examples::icosphere({}, 1.0, 1);
+  uint64_t x = 1;  // the property generator's phases for radius seed 0
+  double phase[3];
+  for (double& ph : phase) {
+    x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+    ph = 6.283185307179586 * static_cast<double>(x % 1000) / 1000.0;
+  }
+  for (Vec3& p : star.vertices)
+    p = (0.4 + (std::sin(2 * p.x + phase[0]) + std::sin(2 * p.y + phase[1]) + std::sin(2 * p.z + phase[2])) / 30) * p +
+        Vec3{1.241, -0.003, -0.017};
+  const fs::path a = dir / "torus.off", b = dir / "star.off";
+  write_surface(a.string(), examples::torus({-0.009, -0.02, -0.017}, 0.35, 0.14, 8, 6));
+  write_surface(b.string(), star);
+  const testing::MeshRun r = testing::mesh_run({a.string(), b.string()}, dir / "m.vtu", {"--levels", "4", "--check", "full"});
+  ASSERT_EQ(r.result.exit_code, 0) << r.result.output;
+  EXPECT_EQ(r.report["parameters"]["scaffold"], "cuboid");
+  ASSERT_TRUE(r.report["parameters"].contains("scaffold_fallback"));
+  EXPECT_NE(r.report["parameters"]["scaffold_fallback"].get<std::string>().find("I-SCAF-SJ"), std::string::npos)
+      << r.report["parameters"]["scaffold_fallback"];
+  EXPECT_NE(r.result.output.find("meshed on the cuboid scaffold"), std::string::npos) << r.result.output;
+  testing::expect_all_invariants_ok(r.report);
+  const fs::path refused = dir / "v.vtu";
+  const auto v = testing::run_hexref({"mesh", a.string(), b.string(), "--scaffold", "voronoi", "--levels", "4", "-o", refused.string()});
+  EXPECT_EQ(v.exit_code, 2) << v.output;
+  EXPECT_NE(v.output.find("scaffold-failed"), std::string::npos) << v.output;
+  EXPECT_FALSE(fs::exists(refused));
 }
 
 }  // namespace
