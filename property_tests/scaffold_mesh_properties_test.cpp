@@ -69,10 +69,7 @@ RC_GTEST_PROP(ScaffoldMeshProperties, SideBySideScenesOnTheirVoronoiScaffoldKeep
     RC_TAG("blocks too flat (I-SCAF-SJ)");
     return;
   }
-  auto blocks = std::make_shared<HexScaffold>();
-  blocks->points = rounded.vertices;
-  blocks->hexes = rounded.hexes;
-  const Meshed m = mesh_scene(scene, CheckLevel::Full, &domain, -1, -1, blocks);
+  const Meshed m = mesh_scene(scene, CheckLevel::Full, &domain, -1, -1, std::make_shared<HexScaffold>(blocks_of(rounded)));
   RC_TAG("meshed");
   RC_LOG() << "inverted pieces " << m.result.final_split.inverted_pieces << ", levels raised " << m.result.levels_raised
            << " (" << m.result.raise_reason << "), smoothing min SJ before " << m.result.smoothing.min_scaled_jacobian_before

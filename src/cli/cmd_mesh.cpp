@@ -8,10 +8,10 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
-#include "cli/mesh_scaffold.h"
-#include "scaffold/build_scaffold.h"
 #include "cli/levelset_cli.h"
+#include "cli/mesh_scaffold.h"
 #include "core/error.h"
+#include "scaffold/build_scaffold.h"
 #include "input/domain.h"
 #include "core/cancel.h"
 #include "core/parallel.h"
@@ -26,7 +26,6 @@ namespace hexref::cli {
 namespace {
 
 constexpr int kAutoMaxSites = 48;  // --scaffold auto's bound on the Voronoi site loop (S19)
-
 
 const std::vector<OptionSpec> kMeshOptions = with_level_set_options({
     {"-o", true, "output mesh: .vtu .vtk .msh .inp .mesh .hex"},

@@ -47,10 +47,7 @@ std::shared_ptr<const HexScaffold> voronoi_blocks(const PipelineInput& pin, nloh
     throw Error(ErrorKind::ScaffoldFailed, "the Voronoi scaffold has " + std::to_string(quality.violations) +
                                                " block(s) too flat to subdivide (I-SCAF-SJ; " +
                                                quality.examples.front().detail + ")");
-  auto blocks = std::make_shared<HexScaffold>();
-  blocks->points = rounded.vertices;
-  blocks->hexes = rounded.hexes;
-  return blocks;
+  return std::make_shared<HexScaffold>(blocks_of(rounded));
 }
 
 int mesh_stop_after_scaffold(const Args& args, const LoadedInput& input, const std::vector<std::string>& notes,

@@ -1,4 +1,5 @@
-// The pipeline of `hexref mesh` from the cuboid scaffold (paper 3.3): octree (S23-S26), tolerance (S27),
+// The pipeline of `hexref mesh` from the cuboid or a hex scaffold's blocks (paper 3.3; PipelineInput::scaffold):
+// octree (S23-S26), tolerance (S27),
 // recursive tri-linear splitting (S29-S33, S40), vertex classification (S34), the final split with the
 // boundary-cell case table (S35-S38), feature detection and centroid smoothing with the exact Jacobian gate
 // (S42-S57, spec/smoothing.md), then the invariants after the stages (spec/invariants.md).

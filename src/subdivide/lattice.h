@@ -39,6 +39,7 @@ struct HexScaffold {
   std::vector<Vec3> points;
   std::vector<Hex> hexes;  // VTK order
 };
+inline HexScaffold blocks_of(const HexMesh& mesh) { return {mesh.vertices, mesh.hexes}; }
 
 class Lattice {
  public:

@@ -101,10 +101,7 @@ TEST(ScaffoldMesh, GridAlignedCubesMeshOnTheirVoronoiScaffold) {
   ASSERT_TRUE(v.ok());
   EXPECT_GT(v.stats.cospherical_facets, 0);
   const HexMesh rounded = scaffold::to_hex_mesh(v.scaffold);
-  auto blocks = std::make_shared<HexScaffold>();
-  blocks->points = rounded.vertices;
-  blocks->hexes = rounded.hexes;
-  in.scaffold = blocks;
+  in.scaffold = std::make_shared<HexScaffold>(blocks_of(rounded));
   MeshOptions o;
   o.levels = 5;
   o.check = CheckLevel::Full;
