@@ -223,7 +223,7 @@ VoronoiScaffold build_voronoi_scaffold(const std::vector<SurfaceObject>& objects
     // star-shaped from the site but no centre gives valid hexes) a centre failure.
     const auto constraints = star_constraints(objects, out.diagram, out.sites, contents);
     std::vector<int> no_centre_cells, no_centre;
-    out.scaffold = radial_scaffold(out.diagram, out.sites, &constraints, &no_centre_cells);
+    out.scaffold = radial_scaffold(out.diagram, out.sites, &constraints, &no_centre_cells, true);
     std::vector<Site> split_sites;  // for Conflict and Centre cells (site_choice.h)
     std::vector<std::pair<Vec3, double>> surface;  // computed when a cell needs it
     int troubles[3] = {0, 0, 0};
@@ -304,6 +304,20 @@ VoronoiScaffold build_voronoi_scaffold(const std::vector<SurfaceObject>& objects
     for (const AcceptanceFailure& f : failures) {
       Vec3 p;
       const SiteCell& cell = out.diagram.cells[f.cell];
+      if (f.separation) {  // a site just under the foreign triangle, within the gap between the objects
+        const SurfaceMesh& m = objects[f.object].mesh;
+        const Tri& t = m.triangles[f.triangle];
+        QPoint q;
+        if (separation_split(cell, to_q(out.sites[f.cell].position), {m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]},
+                             objects, f.object, q) &&
+            site_region(objects, to_double(q)) == f.object && !used.count(key_of(to_double(q)))) {
+          p = to_double(q);
+          used.insert(key_of(p));
+          out.sites.push_back({p, f.object});
+          ++stats.lateral_splits;
+          continue;
+        }
+      }
       if (candidates.near_triangle(f.object, f.triangle, used, p, &cell)) {
         used.insert(key_of(p));
         out.sites.push_back({p, f.object});

@@ -46,6 +46,13 @@ QPoint vertex_average(const std::vector<QPoint>& points) {
   return mpq_class(1, static_cast<unsigned long>(points.size())) * sum;
 }
 
+std::vector<QPlane> reversed(const std::vector<QPlane>& planes) {
+  std::vector<QPlane> out;
+  out.reserve(planes.size());
+  for (const QPlane& q : planes) out.push_back({mpq_class(-1) * q.n, -q.d});
+  return out;
+}
+
 QPlane bisector(const QPoint& a, const QPoint& b) { return {mpq_class(2) * (b - a), dot(b, b) - dot(a, a)}; }
 
 QPlane box_plane(const Box3& box, int label) {

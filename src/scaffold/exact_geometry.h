@@ -39,6 +39,8 @@ struct QPlane {
   mpq_class d;
   mpq_class value(const QPoint& p) const { return dot(n, p) - d; }
 };
+// The same planes with the other side inside (n.x >= d as n'.x <= d' with n' = -n, d' = -d).
+std::vector<QPlane> reversed(const std::vector<QPlane>& planes);
 // Points at least as close to a as to b: 2 x.(b-a) <= |b|^2 - |a|^2.
 QPlane bisector(const QPoint& a, const QPoint& b);
 

@@ -100,49 +100,65 @@ bool all_corners_positive(const CellHexes& hexes) {
 }
 
 ExactScaffold radial_scaffold(const SiteDiagram& diagram, const std::vector<Site>& sites,
-                              const std::vector<std::vector<QPlane>>* constraints, std::vector<int>* failed_cells) {
+                              const std::vector<std::vector<QPlane>>* constraints, std::vector<int>* failed_cells,
+                              bool either_side) {
   ExactScaffold s;
   std::map<QPoint, uint32_t, QLess> id_of;
   static const std::vector<QPlane> kNone;
   for (const SiteCell& cell : diagram.cells) {
     const ConvexPolytope& p = cell.polytope;
-    const std::vector<QPlane>& extra = constraints ? (*constraints)[cell.site] : kNone;
-    auto valid = [&](const QPoint& c, const CellHexes& h) {
-      for (const QPlane& q : extra)
+    const std::vector<QPlane>& inner = constraints ? (*constraints)[cell.site] : kNone;
+    const bool reversible = either_side && !inner.empty();
+    const std::vector<QPlane> outer = reversible ? reversed(inner) : std::vector<QPlane>{};  // all back-facing
+    auto satisfies = [](const std::vector<QPlane>& planes, const QPoint& c) {
+      for (const QPlane& q : planes)
         if (sgn(q.value(c)) >= 0) return false;
-      return all_corners_positive(h);
+      return true;
+    };
+    // +1: valid with the constraints, -1: with the reversed ones, 0: invalid.
+    auto view = [&](const QPoint& c, const CellHexes& h) -> int {
+      if (!all_corners_positive(h)) return 0;
+      if (satisfies(inner, c)) return 1;
+      if (reversible && satisfies(outer, c)) return -1;
+      return 0;
     };
     CentreKind kind = CentreKind::Site;
-    QPoint centre = to_q(sites[cell.site].position);
+    const QPoint site = to_q(sites[cell.site].position);
+    QPoint centre = site;
     CellHexes hexes = radial_hexes(p, centre);
-    if (!valid(centre, hexes)) {
+    int seen = view(centre, hexes);
+    if (!seen) {
       kind = CentreKind::VertexAverage;
       centre = rounded(vertex_average(p.vertices));
       hexes = radial_hexes(p, centre);
+      seen = view(centre, hexes);
     }
-    if (!valid(centre, hexes)) {
+    bool found = false;
+    for (int pass = 0; pass < (reversible ? 2 : 1) && !seen; ++pass) {
       kind = CentreKind::Kernel;
-      const ConvexPolytope k = kernel(p, hexes, extra, to_q(sites[cell.site].position));
-      const bool found = !k.empty() && sgn(volume(k)) > 0;
-      if (found) {
-        const QPoint exact = vertex_average(k.vertices);
-        centre = rounded(exact);
+      const ConvexPolytope k = kernel(p, hexes, pass == 0 ? inner : outer, site);
+      if (k.empty() || sgn(volume(k)) <= 0) continue;
+      found = true;
+      const QPoint exact = vertex_average(k.vertices);
+      centre = rounded(exact);
+      hexes = radial_hexes(p, centre);
+      seen = view(centre, hexes);
+      if (!seen) {  // a thin kernel: the rounding left it
+        centre = exact;
         hexes = radial_hexes(p, centre);
-        if (!valid(centre, hexes)) {  // a thin kernel: the rounding left it
-          centre = exact;
-          hexes = radial_hexes(p, centre);
-        }
+        seen = view(centre, hexes);
       }
-      if (!found || !valid(centre, hexes)) {
-        if (!failed_cells)
-          throw Error(ErrorKind::ScaffoldFailed, "radial scaffold (S20): cell " + std::to_string(cell.site) +
-                                                     " has no centre that keeps every hex corner positive" +
-                                                     (found ? " (the kernel centre inverts a corner)" : " (empty kernel)"));
-        failed_cells->push_back(cell.site);
-        s.centres.push_back(centre);
-        s.centre_kind.push_back(kind);
-        continue;
-      }
+    }
+    if (!seen) {
+      if (!failed_cells)
+        throw Error(ErrorKind::ScaffoldFailed, "radial scaffold (S20): cell " + std::to_string(cell.site) +
+                                                   " has no centre that keeps every hex corner positive" +
+                                                   (found ? " (the kernel centre inverts a corner)" : " (empty kernel)"));
+      failed_cells->push_back(cell.site);
+      s.centres.push_back(centre);
+      s.centre_kind.push_back(kind);
+      s.centre_view.push_back(0);
+      continue;
     }
     std::vector<uint32_t> global(hexes.points.size());
     for (size_t i = 0; i < hexes.points.size(); ++i) {
@@ -158,6 +174,7 @@ ExactScaffold radial_scaffold(const SiteDiagram& diagram, const std::vector<Site
     }
     s.centres.push_back(centre);
     s.centre_kind.push_back(kind);
+    s.centre_view.push_back(static_cast<int8_t>(seen));
   }
   return s;
 }

@@ -4,9 +4,12 @@
 // shared by two cells gives the same quads on both sides (no hanging nodes by construction, checked after).
 //
 // The centre: the site (the paper's critical point) when all 8 corner determinants of every hex of the cell are
-// positive and it satisfies the caller's extra constraints (the star test as half-spaces); else the cell's vertex
-// average; else the vertex average of the kernel K(C): the cell cut by the half-space each centre corner needs
-// and by the extra constraints (spec/scaffold.md). The first that passes, exactly, is used.
+// positive and it satisfies the caller's extra constraints (the star test as half-spaces: the patch seen from
+// inside its object); else the cell's vertex average; else the vertex average of the kernel K(C): the cell cut by
+// the half-space each centre corner needs and by the extra constraints (spec/scaffold.md). With `either_side`, each
+// candidate may instead satisfy all the constraints reversed (every own triangle back-facing: the patch seen from
+// outside its object; a ray still crosses it at most once), and the kernel with the reversed constraints is tried
+// last. The first that passes, exactly, is used.
 //
 // Arithmetic: every decision exact. Face centroids and centre candidates are rounded to the nearest double before
 // use (exact vertex averages of rational vertices grow without bound): a shared face gets the same rounded
@@ -31,6 +34,7 @@ struct ExactScaffold {
   std::vector<int32_t> cell;            // per hex: the diagram cell (= site index) it came from
   std::vector<QPoint> centres;          // per cell
   std::vector<CentreKind> centre_kind;  // per cell
+  std::vector<int8_t> centre_view;      // per cell: +1 the centre satisfies the constraints, -1 all of them reversed
 };
 
 // The radial hexes of one cell around `centre`, as points (local numbering) and hexes; throws InvariantViolated
@@ -45,10 +49,11 @@ bool all_corners_positive(const CellHexes& hexes);  // exact
 
 // When no centre candidate gives positive corners for a cell: with `failed_cells`, the cell is listed there and
 // left out (the caller inserts a site into it and rebuilds); without, Error(ScaffoldFailed) names the cell.
-// `constraints` (optional, per cell): half-spaces value < 0 the centre must satisfy strictly.
+// `constraints` (optional, per cell): half-spaces value < 0 the centre must satisfy strictly (or, with
+// `either_side`, all of them reversed: value > 0).
 ExactScaffold radial_scaffold(const SiteDiagram& diagram, const std::vector<Site>& sites,
                               const std::vector<std::vector<QPlane>>* constraints = nullptr,
-                              std::vector<int>* failed_cells = nullptr);
+                              std::vector<int>* failed_cells = nullptr, bool either_side = false);
 
 // The centre kernel K(C) of `cell` (see radial_scaffold above) cut by `extra` (value < 0 wanted): the closed
 // polytope of centres keeping every centre corner non-negative; its interior holds the valid centres. `site` orders

@@ -98,25 +98,45 @@ std::vector<std::vector<QPlane>> star_constraints(const std::vector<SurfaceObjec
   return out;
 }
 
+namespace {
+
+// The own triangles of cell c that break STAR from `centre`: zero orientation, or a sign other than the first
+// triangle's (all front-facing or all back-facing is accepted).
+std::vector<const TriangleRef*> star_breakers(const std::vector<SurfaceObject>& objects, int own,
+                                              const std::vector<TriangleRef>& in_cell, const QPoint& centre, bool first_only) {
+  std::vector<const TriangleRef*> out;
+  int sigma = 0;
+  for (const TriangleRef& r : in_cell) {
+    if (r.object != own) continue;
+    const SurfaceMesh& m = objects[r.object].mesh;
+    const Tri& t = m.triangles[r.triangle];
+    const int s = orient(centre, to_q(m.vertices[t[0]]), to_q(m.vertices[t[1]]), to_q(m.vertices[t[2]]));
+    if (sigma == 0 && s != 0) sigma = s;
+    if (s == 0 || s != sigma) {
+      out.push_back(&r);
+      if (first_only) break;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<AcceptanceFailure> acceptance(const std::vector<SurfaceObject>& objects, const std::vector<Site>& sites,
                                           const CellContents& contents, const std::vector<QPoint>& centres) {
   std::vector<AcceptanceFailure> out;
   for (size_t c = 0; c < contents.triangles.size(); ++c) {
     const int own = sites[c].object;
     const TriangleRef* foreign = nullptr;
-    const TriangleRef* back = nullptr;
-    for (const TriangleRef& r : contents.triangles[c]) {
-      if (r.object != own) {
-        if (!foreign) foreign = &r;
-        continue;
-      }
-      if (back || centres.empty()) continue;
-      const SurfaceMesh& m = objects[r.object].mesh;
-      const Tri& t = m.triangles[r.triangle];
-      if (orient(centres[c], to_q(m.vertices[t[0]]), to_q(m.vertices[t[1]]), to_q(m.vertices[t[2]])) <= 0) back = &r;
+    for (const TriangleRef& r : contents.triangles[c])
+      if (r.object != own && !foreign) foreign = &r;
+    if (foreign) {
+      out.push_back({static_cast<int>(c), foreign->object, foreign->triangle, true});
+      continue;
     }
-    if (foreign) out.push_back({static_cast<int>(c), foreign->object, foreign->triangle, true});
-    else if (back) out.push_back({static_cast<int>(c), back->object, back->triangle, false});
+    if (centres.empty()) continue;
+    const auto breakers = star_breakers(objects, own, contents.triangles[c], centres[c], true);
+    if (!breakers.empty()) out.push_back({static_cast<int>(c), breakers[0]->object, breakers[0]->triangle, false});
   }
   return out;
 }
@@ -138,20 +158,15 @@ InvariantReport check_star(const std::vector<SurfaceObject>& objects, const Site
                            const std::vector<Site>& sites, const std::vector<QPoint>& centres) {
   InvariantReport r;
   r.id = "I-STAR";
-  r.description = "every triangle meeting a cell of its own object is front-facing from the cell centre (exact)";
+  r.description =
+      "the own triangles meeting a cell are all front-facing or all back-facing from the cell centre (exact): no radial line meets the patch twice";
   const CellContents contents = cell_contents(objects, diagram, sites);
   r.checked = contents.pairs_checked;
-  // Every own triangle of every cell is tested (acceptance() stops at a cell's first failure).
   for (size_t c = 0; c < contents.triangles.size(); ++c)
-    for (const TriangleRef& t : contents.triangles[c]) {
-      if (t.object != sites[c].object) continue;
-      const SurfaceMesh& m = objects[t.object].mesh;
-      const Tri& x = m.triangles[t.triangle];
-      if (orient(centres[c], to_q(m.vertices[x[0]]), to_q(m.vertices[x[1]]), to_q(m.vertices[x[2]])) > 0) continue;
-      const AcceptanceFailure f{static_cast<int>(c), t.object, t.triangle, false};
-      r.add_violation(f.cell, "cell " + std::to_string(f.cell) + ": triangle " + std::to_string(f.triangle) + " of object " +
-                                  std::to_string(f.object + 1) + " is not front-facing from the centre");
-    }
+    for (const TriangleRef* t : star_breakers(objects, sites[c].object, contents.triangles[c], centres[c], false))
+      r.add_violation(static_cast<int64_t>(c), "cell " + std::to_string(c) + ": triangle " + std::to_string(t->triangle) +
+                                                   " of object " + std::to_string(t->object + 1) +
+                                                   " faces the centre otherwise than the cell's first triangle (or is flat from it)");
   return r;
 }
 

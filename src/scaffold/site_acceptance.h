@@ -1,9 +1,12 @@
 // The acceptance test A(S*) of the simplified diagram (paper S13, S18; spec/scaffold.md):
 //   C-SEP': every triangle of object k meets only cells whose site belongs to object k;
-//   STAR:   every triangle of object k that meets a cell is front-facing from that cell's centre,
-//           det[a - c, b - c, e - c] > 0 for the outward-oriented triangle (a, b, e); zero fails.
+//   STAR:   the triangles of object k that meet a cell are all front-facing from that cell's centre c, or all
+//           back-facing: sigma det[a - c, b - c, e - c] > 0 for the outward-oriented triangles (a, b, e), one
+//           sigma in {+1, -1} per cell; zero fails.
 // Within a convex cell, a ray from c crosses the closed surface alternately inwards and outwards; when every
-// crossing is outwards there is at most one, so STAR makes the cell's surface patch star-shaped from c.
+// crossing is outwards (or every one inwards) there is at most one, so STAR makes the cell's surface patch
+// star-shaped from c: the paper's criterion (no radial line meets the patch twice). sigma = +1 is the patch seen
+// from inside its object, -1 from outside it.
 //
 // Arithmetic: exact. "Meets" is decided for the closed cell: a double filter certifies the easy cases (a
 // bounding-box miss, or every vertex strictly on one side of a face plane with a 1e-14 relative error margin on
@@ -44,8 +47,8 @@ struct AcceptanceFailure {
   bool separation = true;  // true: C-SEP' (a foreign triangle in the cell); false: STAR
 };
 
-// At most one failure per cell (separation first, then the first triangle in object order). `centres` per cell
-// (exact); pass an empty vector to test C-SEP' only.
+// At most one failure per cell (separation first, then the first own triangle whose sign differs from the first
+// one's, or is zero). `centres` per cell (exact); pass an empty vector to test C-SEP' only.
 std::vector<AcceptanceFailure> acceptance(const std::vector<SurfaceObject>& objects, const std::vector<Site>& sites,
                                           const CellContents& contents, const std::vector<QPoint>& centres);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <utility>
 
 #include "exact/ray_parity.h"
@@ -78,7 +79,7 @@ const char* cell_trouble_name(CellTrouble trouble) {
 CellDiagnosis diagnose_cell(const ConvexPolytope& cell, const std::vector<QPlane>& star, const QPoint& site,
                             const SplitContext& context) {
   CellDiagnosis d;
-  if (star_kernel_empty(cell, star, site)) return d;
+  if (star_kernel_empty(cell, star, site) && star_kernel_empty(cell, reversed(star), site)) return d;
   const ConvexPolytope k = centre_kernel(cell, {}, site);
   if (solid(k)) {
     d.trouble = CellTrouble::Conflict;
@@ -98,8 +99,15 @@ CellDiagnosis diagnose_cell(const ConvexPolytope& cell, const std::vector<QPlane
   return d;
 }
 
-bool star_split(const SiteCell& cell, const QPoint& site, const std::array<Vec3, 3>& tri,
-                const std::vector<SurfaceObject>& objects, int object, QPoint& out) {
+namespace {
+
+// The vertex average of the triangle clipped to the closed cell, moved into `object` along the triangle's inward
+// normal by each depth in turn: the first point strictly inside the cell and inside the object (exact).
+// `reach(on)` gives the length the depths are fractions of.
+template <class Reach>
+bool under_triangle(const SiteCell& cell, const std::array<Vec3, 3>& tri, const std::vector<SurfaceObject>& objects,
+                    int object, std::initializer_list<double> fractions, const Reach& reach, const QPoint& avoid,
+                    bool in_cell, QPoint& out) {
   std::vector<QPoint> polygon = {to_q(tri[0]), to_q(tri[1]), to_q(tri[2])};
   for (const QPlane& plane : cell.face_planes) {
     polygon = clip_polygon(polygon, plane);
@@ -109,15 +117,37 @@ bool star_split(const SiteCell& cell, const QPoint& site, const std::array<Vec3,
   const Vec3 n = cross(tri[1] - tri[0], tri[2] - tri[0]);
   if (!(norm(n) > 0)) return false;
   const Vec3 inward = (-1 / norm(n)) * n;
-  const double reach = norm(on - to_double(site));
-  for (double f : {0.1, 0.05, 0.02}) {
-    const QPoint q = to_q(on + (f * reach) * inward);
-    if (q == site || !strictly_inside(cell, q)) continue;
+  const double length = reach(on);
+  for (double f : fractions) {
+    const QPoint q = to_q(on + (f * length) * inward);
+    if (q == avoid || (in_cell && !strictly_inside(cell, q))) continue;
     if (exact::side_of_closed_surface(objects[object].mesh, to_double(q)) != Sign::Negative) continue;
     out = q;
     return true;
   }
   return false;
+}
+
+}  // namespace
+
+bool star_split(const SiteCell& cell, const QPoint& site, const std::array<Vec3, 3>& tri,
+                const std::vector<SurfaceObject>& objects, int object, QPoint& out) {
+  const Vec3 s = to_double(site);
+  return under_triangle(cell, tri, objects, object, {0.1, 0.05, 0.02}, [&](const Vec3& on) { return norm(on - s); },
+                        site, true, out);
+}
+
+bool separation_split(const SiteCell& cell, const QPoint& site, const std::array<Vec3, 3>& tri,
+                      const std::vector<SurfaceObject>& objects, int object, QPoint& out) {
+  const Vec3 s = to_double(site);
+  auto gap = [&](const Vec3& on) {
+    double best = dot(on - s, on - s);
+    for (size_t k = 0; k < objects.size(); ++k)
+      if (static_cast<int>(k) != object)
+        for (const Vec3& v : objects[k].mesh.vertices) best = std::min(best, dot(v - on, v - on));
+    return std::sqrt(best);
+  };
+  return under_triangle(cell, tri, objects, object, {0.25, 0.1, 0.05}, gap, site, false, out);
 }
 
 int site_region(const std::vector<SurfaceObject>& objects, const Vec3& p) {

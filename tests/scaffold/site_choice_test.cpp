@@ -24,10 +24,20 @@ const Box3 kUnit{{0, 0, 0}, {1, 1, 1}};
 SiteCell unit_cell() { return site_diagram({{{0.5, 0.5, 0.5}, 0}}, kUnit).cells[0]; }
 
 TEST(SiteChoice, OpposingHalfSpacesGiveAnEmptyStarKernel) {
-  // x < 0.2 and x > 0.8 at once: no centre sees both triangles front-facing.
+  // x < 0.2 and x > 0.8 at once: no centre sees both triangles front-facing; x > 0.5 and x < 0.4 at once: none
+  // sees those two back-facing. Together no centre sees all four from one side.
+  const SiteCell cell = unit_cell();
+  const QPoint ex = to_q({1, 0, 0}), minus_ex = to_q({-1, 0, 0});
+  const std::vector<QPlane> star = {{ex, mpq_class(1, 5)}, {minus_ex, mpq_class(-4, 5)}, {ex, mpq_class(1, 2)},
+                                    {minus_ex, mpq_class(-2, 5)}};
+  EXPECT_EQ(diagnose_cell(cell.polytope, star, to_q({0.5, 0.5, 0.5}), {}).trouble, CellTrouble::Star);
+}
+
+TEST(SiteChoice, APatchSeenFromOutsideIsNotAStarFailure) {
+  // x < 0.2 and x > 0.8: empty front-facing, but every centre with 0.2 < x < 0.8 sees both from behind.
   const SiteCell cell = unit_cell();
   const std::vector<QPlane> star = {{to_q({1, 0, 0}), mpq_class(1, 5)}, {to_q({-1, 0, 0}), mpq_class(-4, 5)}};
-  EXPECT_EQ(diagnose_cell(cell.polytope, star, to_q({0.5, 0.5, 0.5}), {}).trouble, CellTrouble::Star);
+  EXPECT_NE(diagnose_cell(cell.polytope, star, to_q({0.5, 0.5, 0.5}), {}).trouble, CellTrouble::Star);
 }
 
 TEST(SiteChoice, StarKernelAwayFromTheCentreKernelIsAConflict) {
