@@ -11,6 +11,7 @@
 
 #include "../tests/subdivide/block_scaffold.h"
 #include "scaffold/block_quality.h"
+#include "scaffold/block_shaping.h"
 #include "scaffold/build_scaffold.h"
 #include "support/scene_gen.h"
 
@@ -64,12 +65,14 @@ RC_GTEST_PROP(ScaffoldMeshProperties, SideBySideScenesOnTheirVoronoiScaffoldKeep
     return;
   }
   RC_ASSERT(v.ok());
-  const HexMesh rounded = scaffold::to_hex_mesh(v.scaffold);
-  if (!scaffold::check_block_quality(rounded).ok()) {  // the CLI refuses it too (auto: the cuboid instead)
+  const scaffold::MeshingBlocks blocks = scaffold::meshing_blocks(v.scaffold, domain);
+  RC_ASSERT(blocks.rounded_jacobians.ok());
+  RC_ASSERT(blocks.shaped_jacobians.ok());
+  if (!blocks.quality.ok()) {  // the CLI refuses it too (auto: the cuboid instead)
     RC_TAG("blocks too flat (I-SCAF-SJ)");
     return;
   }
-  const Meshed m = mesh_scene(scene, CheckLevel::Full, &domain, -1, -1, std::make_shared<HexScaffold>(blocks_of(rounded)));
+  const Meshed m = mesh_scene(scene, CheckLevel::Full, &domain, -1, -1, std::make_shared<HexScaffold>(blocks_of(blocks.blocks)));
   RC_TAG("meshed");
   RC_LOG() << "inverted pieces " << m.result.final_split.inverted_pieces << ", levels raised " << m.result.levels_raised
            << " (" << m.result.raise_reason << "), smoothing min SJ before " << m.result.smoothing.min_scaled_jacobian_before

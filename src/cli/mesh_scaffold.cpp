@@ -6,6 +6,7 @@
 #include "io/atomic_file.h"
 #include "report/json_values.h"
 #include "scaffold/block_quality.h"
+#include "scaffold/block_shaping.h"
 #include "scaffold/build_scaffold.h"
 #include "scaffold/scaffold_checks.h"
 #include "scaffold/scaffold_output.h"
@@ -35,19 +36,27 @@ std::shared_ptr<const HexScaffold> voronoi_blocks(const PipelineInput& pin, nloh
   section = scaffold::scaffold_json(s);
   for (const auto& r : s.invariants)
     if (!r.ok()) throw Error(ErrorKind::ScaffoldFailed, "the Voronoi scaffold fails " + r.id + ": " + r.description);
-  const HexMesh rounded = scaffold::to_hex_mesh(s.scaffold);
-  const InvariantReport jac = check_jacobians(rounded);
-  section["rounded_jacobians"] = invariant_json(jac);
-  if (!jac.ok())
-    throw Error(ErrorKind::ScaffoldFailed, "the Voronoi scaffold rounded to doubles has " + std::to_string(jac.violations) +
+  const scaffold::MeshingBlocks m = scaffold::meshing_blocks(s.scaffold, pin.domain);
+  section["rounded_jacobians"] = invariant_json(m.rounded_jacobians);
+  if (!m.rounded_jacobians.ok())
+    throw Error(ErrorKind::ScaffoldFailed, "the Voronoi scaffold rounded to doubles has " +
+                                               std::to_string(m.rounded_jacobians.violations) +
                                                " hexes with a non-positive corner (I-JAC)");
-  const InvariantReport quality = scaffold::check_block_quality(rounded);
-  section["block_quality"] = invariant_json(quality);
-  if (!quality.ok())
-    throw Error(ErrorKind::ScaffoldFailed, "the Voronoi scaffold has " + std::to_string(quality.violations) +
+  section["block_shaping"] = {{"target", scaffold::kBlockShapingTarget},
+                              {"sweeps", m.shaping.sweeps},
+                              {"moves", m.shaping.moves},
+                              {"blocks_below_target_before", m.shaping.blocks_below_target_before},
+                              {"blocks_below_target_after", m.shaping.blocks_below_target_after},
+                              {"min_quality_before", m.shaping.min_quality_before},
+                              {"min_quality_after", m.shaping.min_quality_after}};
+  section["shaped_jacobians"] = invariant_json(m.shaped_jacobians);
+  if (!m.shaped_jacobians.ok()) throw Error(ErrorKind::InvariantViolated, "the shaped scaffold blocks invert (I-JAC)");
+  section["block_quality"] = invariant_json(m.quality);
+  if (!m.quality.ok())
+    throw Error(ErrorKind::ScaffoldFailed, "the Voronoi scaffold has " + std::to_string(m.quality.violations) +
                                                " block(s) too flat to subdivide (I-SCAF-SJ; " +
-                                               quality.examples.front().detail + ")");
-  return std::make_shared<HexScaffold>(blocks_of(rounded));
+                                               m.quality.examples.front().detail + ")");
+  return std::make_shared<HexScaffold>(blocks_of(m.blocks));
 }
 
 int mesh_stop_after_scaffold(const Args& args, const LoadedInput& input, const std::vector<std::string>& notes,

@@ -21,8 +21,9 @@ Vec3 trilinear(const HexPoints& p, double u, double v, double w) {
 }
 }  // namespace
 
-double block_quality(const HexMesh& blocks, size_t b) {
-  const HexPoints p = hex_points(blocks, b);
+double block_quality(const HexMesh& blocks, size_t b) { return block_quality(hex_points(blocks, b)); }
+
+double block_quality(const HexPoints& p) {
   double worst = scaled_jacobian(p);
   for (int k = 0; k < kSub; ++k)
     for (int j = 0; j < kSub; ++j)

@@ -7,6 +7,7 @@
 #pragma once
 #include "core/hex_mesh.h"
 #include "core/invariant_report.h"
+#include "quality/jacobian.h"
 
 namespace hexref::scaffold {
 
@@ -14,6 +15,7 @@ constexpr double kMinBlockQuality = 0.05;
 
 // The smallest sub-hex scaled Jacobian of block `b` (see above).
 double block_quality(const HexMesh& blocks, size_t b);
+double block_quality(const HexPoints& block);
 InvariantReport check_block_quality(const HexMesh& blocks, double min_quality = kMinBlockQuality);
 
 }  // namespace hexref::scaffold

@@ -14,6 +14,7 @@
 #include "input/load_input.h"
 #include "io/surface_writers.h"
 #include "pipeline/mesh_pipeline.h"
+#include "scaffold/block_shaping.h"
 #include "scaffold/build_scaffold.h"
 #include "pipeline_support.h"
 
@@ -100,13 +101,14 @@ TEST(ScaffoldMesh, GridAlignedCubesMeshOnTheirVoronoiScaffold) {
   const scaffold::VoronoiScaffold v = scaffold::build_voronoi_scaffold(in.objects, in.domain);
   ASSERT_TRUE(v.ok());
   EXPECT_GT(v.stats.cospherical_facets, 0);
-  const HexMesh rounded = scaffold::to_hex_mesh(v.scaffold);
-  in.scaffold = std::make_shared<HexScaffold>(blocks_of(rounded));
+  const scaffold::MeshingBlocks blocks = scaffold::meshing_blocks(v.scaffold, in.domain);
+  ASSERT_TRUE(blocks.ok());
+  in.scaffold = std::make_shared<HexScaffold>(blocks_of(blocks.blocks));
   MeshOptions o;
   o.levels = 5;
   o.check = CheckLevel::Full;
   const MeshResult r = run_mesh_pipeline(in, o, {});
-  EXPECT_EQ(r.scaffold_blocks, static_cast<int>(rounded.hexes.size()));
+  EXPECT_EQ(r.scaffold_blocks, static_cast<int>(blocks.blocks.hexes.size()));
   for (const InvariantReport& inv : r.invariants) EXPECT_TRUE(inv.ok()) << inv.id;
   EXPECT_EQ(r.inverted, 0);
   EXPECT_LT(worst_object_volume_error(r), 0.05);

@@ -71,6 +71,22 @@ TEST(VoronoiScaffold, StarTestFailsFromABadCentre) {
   EXPECT_FALSE(check_star(objects, d, sites, {to_q(sites[0].position)}).ok());
 }
 
+TEST(VoronoiScaffold, StarAcceptsAPatchSeenWhollyFromOutside) {
+  // A unit sphere split by the bisector of a site at its centre and one above it, outside: the cap in the upper
+  // cell is all back-facing from (0, 0, 1.5) (it needs z > 2/3 and the cell starts at 0.75): STAR holds (one
+  // crossing per ray, inwards). From (0, 0, 1.1) the cell starts at 0.55 and the cap between 0.55 and 0.91 faces
+  // the centre: mixed, STAR fails.
+  const auto objects = objects_of({examples::icosphere({0, 0, 0}, 1.0, 3)});
+  const Box3 box{{-2, -2, -2}, {2, 2, 2}};
+  for (const double h : {1.5, 1.1}) {
+    const std::vector<Site> sites = {{{0, 0, 0}, 0}, {{0, 0, h}, 0, true}};
+    const SiteDiagram d = site_diagram(sites, box);
+    const InvariantReport star = check_star(objects, d, sites, {to_q(sites[0].position), to_q(sites[1].position)});
+    EXPECT_EQ(star.ok(), h == 1.5) << h;
+    if (h == 1.1) EXPECT_NE(star.examples.front().detail.find("cell 1"), std::string::npos);
+  }
+}
+
 TEST(VoronoiScaffold, ForeignTriangleInACellBreaksSeparation) {
   const auto objects = objects_of({examples::icosphere({-1, 0, 0}, 0.5, 1), examples::icosphere({1, 0, 0}, 0.5, 1)});
   const Box3 box{{-2, -2, -2}, {2, 2, 2}};

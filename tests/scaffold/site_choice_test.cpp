@@ -92,5 +92,22 @@ TEST(SiteChoice, CoarseThickToriBuildWithEveryInvariant) {
   EXPECT_GE(s.stats.sites_per_object[0], 3);  // a torus is never star-shaped from one point
 }
 
+TEST(SiteChoice, ToriAcrossANarrowGapBuildWithEveryInvariant) {
+  // Two tori 0.01 apart: before a C-SEP' split went just under the foreign triangle (and before STAR accepted a patch
+  // seen from outside) the loop hit the 200-site bound with 12 cells failing, most of them separation (measured,
+  // 32 s); now about 40 sites.
+  const auto objects = objects_of({examples::torus({0, 0, 0}, 1.0, 0.3, 24, 12), examples::torus({2.61, 0, 0}, 1.0, 0.3, 24, 12)});
+  const VoronoiScaffold s = build_voronoi_scaffold(objects, domain_of(objects), testing::traced());
+  for (const auto& r : s.invariants) EXPECT_TRUE(r.ok()) << r.id;
+  EXPECT_TRUE(check_site_separation(objects, s.diagram, s.sites).ok());
+  EXPECT_TRUE(check_star(objects, s.diagram, s.sites, s.scaffold.centres).ok());
+  for (const Site& site : s.sites) EXPECT_EQ(site_region(objects, site.position), site.exterior ? -1 : site.object);
+  EXPECT_TRUE(check_jacobians(to_hex_mesh(s.scaffold)).ok());
+  EXPECT_LT(s.sites.size(), 100u);
+  int back_facing = 0;  // cells whose patch is seen from outside its object (the half of STAR added)
+  for (int8_t view : s.scaffold.centre_view) back_facing += view < 0;
+  RecordProperty("back_facing_cells", back_facing);
+}
+
 }  // namespace
 }  // namespace hexref::scaffold
