@@ -2,8 +2,10 @@
 //  - any valid scene (one shape, 2-3 disjoint ones, nested ones) meshed on a random skewed 2x2x2 block scaffold of
 //    its domain (random inner vertices, block orientations and vertex ids) keeps every invariant of the full check;
 //  - random side-by-side scenes meshed on their own Voronoi scaffold, when it builds (the site bound is kept low so
-//    ctest stays fast; the refusal is then the named scaffold-failed) and its blocks pass I-SCAF-SJ (as the CLI
-//    requires), keep every invariant of the full check.
+//    ctest stays fast; the refusal is then the named scaffold-failed) and its blocks pass I-SCAF-SJ after block
+//    shaping (as the CLI requires), keep every invariant of the full check. Scaffolds of more than kMaxMeshedBlocks
+//    blocks are built, shaped and checked but not meshed here: measured, a 58-block scaffold (shaped from 0.000 to
+//    0.208) meshed at block level 5, raised to 6 by an inverted cut piece: 15.4 M hexes in 188 s.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
@@ -50,6 +52,8 @@ RC_GTEST_PROP(ScaffoldMeshProperties, AnyValidSceneOnSkewedBlocksKeepsEveryInvar
   RC_ASSERT(m.result.inverted == 0);
 }
 
+constexpr size_t kMaxMeshedBlocks = 40;
+
 RC_GTEST_PROP(ScaffoldMeshProperties, SideBySideScenesOnTheirVoronoiScaffoldKeepEveryInvariant, ()) {
   const Scene scene = *gen_disjoint();
   const LoadedInput input = prepare_objects(files_of(scene));
@@ -70,6 +74,11 @@ RC_GTEST_PROP(ScaffoldMeshProperties, SideBySideScenesOnTheirVoronoiScaffoldKeep
   RC_ASSERT(blocks.shaped_jacobians.ok());
   if (!blocks.quality.ok()) {  // the CLI refuses it too (auto: the cuboid instead)
     RC_TAG("blocks too flat (I-SCAF-SJ)");
+    return;
+  }
+  if (blocks.shaping.blocks_below_target_before > 0) RC_TAG("shaped");
+  if (blocks.blocks.hexes.size() > kMaxMeshedBlocks) {
+    RC_TAG("built and shaped, too many blocks to mesh here");
     return;
   }
   const Meshed m = mesh_scene(scene, CheckLevel::Full, &domain, -1, -1, std::make_shared<HexScaffold>(blocks_of(blocks.blocks)));

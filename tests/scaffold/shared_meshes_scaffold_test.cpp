@@ -1,12 +1,11 @@
 // The Voronoi scaffold on real models placed side by side with touching bounding boxes (issue 5 acceptance):
 // 2, 3 and 5 objects. Runs only when ../shared/data/meshes is present AND HEXREF_SCAFFOLD_SHARED=1: on these
-// models the lateral splits take minutes (spec/scaffold.md, measured), too slow for the default suite.
-// Outcome asserted: a scaffold with every invariant, or the named scaffold-failed error at the site bound.
+// models the lateral splits take 0.5-3.5 minutes (spec/scaffold.md, measured), too slow for the default suite.
+// Outcome asserted: a scaffold with every invariant (measured: 42, 86 and 217 sites).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -51,9 +50,7 @@ void expect_scaffold(const std::vector<std::string>& names) {
   try {
     s = build_voronoi_scaffold(objects, testing::domain_of(objects), testing::traced());
   } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::ScaffoldFailed);
-    ::testing::Test::RecordProperty("refused", e.what());
-    std::fprintf(stderr, "refused: %s\n", e.what());
+    ADD_FAILURE() << "refused: " << e.what();
     return;
   }
   for (const auto& r : s.invariants) EXPECT_TRUE(r.ok()) << r.id << ": " << (r.examples.empty() ? "" : r.examples[0].detail);
