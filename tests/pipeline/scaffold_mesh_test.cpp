@@ -139,12 +139,12 @@ TEST(ScaffoldMesh, CliMeshesTwoObjectsOnTheirVoronoiScaffoldByDefault) {
   EXPECT_EQ(n.report["parameters"]["scaffold"], "cuboid");
 }
 
-// A coarse torus beside a star-shaped sphere (found by the meshing property): its Voronoi scaffold builds but two
-// blocks are nearly flat (I-SCAF-SJ). auto says so and meshes on the cuboid with every invariant; voronoi asked for
-// by name is refused with scaffold-failed and writes nothing.
-TEST(ScaffoldMesh, AutoFallsBackToTheCuboidWhenTheVoronoiScaffoldFails) {
+// A coarse torus beside a star-shaped sphere (found by the meshing property): its Voronoi scaffold builds with two
+// nearly flat blocks (I-SCAF-SJ failed and auto fell back to the cuboid before block shaping); shaped, the blocks
+// pass and auto meshes on the scaffold with every invariant.
+TEST(ScaffoldMesh, BlockShapingLetsAutoMeshOnTheVoronoiScaffold) {
   namespace fs = std::filesystem;
-  const fs::path dir = testing::scratch_dir("scaffold_mesh_fallback");
+  const fs::path dir = testing::scratch_dir("scaffold_mesh_shaped");
   SurfaceMesh star = examples::icosphere({}, 1.0, 1);
   uint64_t x = 1;  // the property generator's phases for radius seed 0
   double phase[3];
@@ -160,17 +160,31 @@ TEST(ScaffoldMesh, AutoFallsBackToTheCuboidWhenTheVoronoiScaffoldFails) {
   write_surface(b.string(), star);
   const testing::MeshRun r = testing::mesh_run({a.string(), b.string()}, dir / "m.vtu", {"--levels", "4", "--check", "full"});
   ASSERT_EQ(r.result.exit_code, 0) << r.result.output;
+  EXPECT_EQ(r.report["parameters"]["scaffold"], "voronoi");
+  EXPECT_FALSE(r.report["parameters"].contains("scaffold_fallback"));
+  const auto& shaping = r.report["scaffold"]["block_shaping"];
+  EXPECT_GT(shaping["moves"].get<int>(), 0) << shaping;
+  EXPECT_LT(shaping["min_quality_before"].get<double>(), 0.05) << shaping;
+  EXPECT_GE(shaping["min_quality_after"].get<double>(), 0.05) << shaping;
+  testing::expect_all_invariants_ok(r.report);
+}
+
+// Two tori 0.01 apart need about 65 sites (measured), more than auto's bound of 48: auto says why and meshes on the
+// cuboid with every invariant.
+TEST(ScaffoldMesh, AutoFallsBackToTheCuboidWhenTheVoronoiScaffoldFails) {
+  namespace fs = std::filesystem;
+  const fs::path dir = testing::scratch_dir("scaffold_mesh_fallback");
+  const fs::path a = dir / "left.off", b = dir / "right.off";
+  write_surface(a.string(), examples::torus({0, 0, 0}, 1.0, 0.3, 40, 20));
+  write_surface(b.string(), examples::torus({2.61, 0, 0}, 1.0, 0.3, 40, 20));
+  const testing::MeshRun r = testing::mesh_run({a.string(), b.string()}, dir / "m.vtu", {"--levels", "3", "--check", "full"});
+  ASSERT_EQ(r.result.exit_code, 0) << r.result.output;
   EXPECT_EQ(r.report["parameters"]["scaffold"], "cuboid");
   ASSERT_TRUE(r.report["parameters"].contains("scaffold_fallback"));
-  EXPECT_NE(r.report["parameters"]["scaffold_fallback"].get<std::string>().find("I-SCAF-SJ"), std::string::npos)
+  EXPECT_NE(r.report["parameters"]["scaffold_fallback"].get<std::string>().find("48 sites"), std::string::npos)
       << r.report["parameters"]["scaffold_fallback"];
   EXPECT_NE(r.result.output.find("meshed on the cuboid scaffold"), std::string::npos) << r.result.output;
   testing::expect_all_invariants_ok(r.report);
-  const fs::path refused = dir / "v.vtu";
-  const auto v = testing::run_hexref({"mesh", a.string(), b.string(), "--scaffold", "voronoi", "--levels", "4", "-o", refused.string()});
-  EXPECT_EQ(v.exit_code, 2) << v.output;
-  EXPECT_NE(v.output.find("scaffold-failed"), std::string::npos) << v.output;
-  EXPECT_FALSE(fs::exists(refused));
 }
 
 }  // namespace
