@@ -302,8 +302,8 @@ int cmd_mesh(const std::vector<std::string>& argv) {
   if (scaffold == "voronoi") {
     if (!args.has("--quiet") && ::isatty(2)) std::fprintf(stderr, "hexref: voronoi scaffold...\n");
     try {
-      // auto tries the Voronoi scaffold with a lower site bound: where it does not converge soon it rarely does at
-      // all (spec/scaffold.md), and the cuboid is waiting.
+      // auto bounds the site loop lower: the shared real models need 42-217 sites and their blocks do not yet pass
+      // I-SCAF-SJ (spec/scaffold.md), and the cuboid is waiting.
       pin.scaffold = voronoi_blocks(pin, scaffold_section, scaffold_option == "auto" ? kAutoMaxSites : scaffold::ScaffoldOptions{}.max_sites);
     } catch (const Error& e) {
       // Asked for by name: the error stands. Chosen by auto: the cuboid start, said on the terminal and in the report.

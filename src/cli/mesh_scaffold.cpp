@@ -2,10 +2,8 @@
 
 #include <cstdio>
 
-#include "invariants/mesh_invariants.h"
 #include "io/atomic_file.h"
 #include "report/json_values.h"
-#include "scaffold/block_quality.h"
 #include "scaffold/block_shaping.h"
 #include "scaffold/build_scaffold.h"
 #include "scaffold/scaffold_checks.h"

@@ -15,8 +15,9 @@ namespace hexref::cli {
 
 // `hexref mesh --scaffold voronoi`: the Voronoi scaffold (S10-S21) rounded to doubles, to be subdivided. Its report
 // section goes to `section`. Error(ScaffoldFailed) when a bound is hit or an invariant of the scaffold fails (also
-// I-JAC on the rounded points: every corner determinant of the doubles positive, exact; and I-SCAF-SJ: no block too
-// flat to subdivide, scaffold/block_quality.h). max_sites: the site loop's bound (S19).
+// I-JAC on the rounded points: every corner determinant of the doubles positive, exact; and, after block shaping,
+// I-SCAF-SJ: no block too flat to subdivide; scaffold/block_shaping.h meshing_blocks). max_sites: the site loop's
+// bound (S19).
 std::shared_ptr<const HexScaffold> voronoi_blocks(const PipelineInput& pin, nlohmann::json& section, int max_sites);
 
 int mesh_stop_after_scaffold(const Args& args, const LoadedInput& input, const std::vector<std::string>& notes,

@@ -301,47 +301,30 @@ VoronoiScaffold build_voronoi_scaffold(const std::vector<SurfaceObject>& objects
       ++stats.centre_splits;
       stats.exterior_sites += s.exterior;
     }
+    // Adds p as a lateral-split site of `object`; false when p is a site already.
+    auto add_split_site = [&](const Vec3& p, int object) {
+      if (!used.insert(key_of(p)).second) return false;
+      out.sites.push_back({p, object});
+      ++stats.lateral_splits;
+      return true;
+    };
     for (const AcceptanceFailure& f : failures) {
       Vec3 p;
       const SiteCell& cell = out.diagram.cells[f.cell];
-      if (f.separation) {  // a site just under the foreign triangle, within the gap between the objects
-        const SurfaceMesh& m = objects[f.object].mesh;
-        const Tri& t = m.triangles[f.triangle];
-        QPoint q;
-        if (separation_split(cell, to_q(out.sites[f.cell].position), {m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]},
-                             objects, f.object, q) &&
-            site_region(objects, to_double(q)) == f.object && !used.count(key_of(to_double(q)))) {
-          p = to_double(q);
-          used.insert(key_of(p));
-          out.sites.push_back({p, f.object});
-          ++stats.lateral_splits;
-          continue;
-        }
-      }
-      if (candidates.near_triangle(f.object, f.triangle, used, p, &cell)) {
-        used.insert(key_of(p));
-        out.sites.push_back({p, f.object});
-        ++stats.lateral_splits;
-        continue;
-      }
+      const QPoint site = to_q(out.sites[f.cell].position);
       const SurfaceMesh& m = objects[f.object].mesh;
       const Tri& t = m.triangles[f.triangle];
+      const std::array<Vec3, 3> tri = {m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]};
       QPoint q;
-      if (star_split(cell, to_q(out.sites[f.cell].position), {m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]},
-                     objects, f.object, q) &&
-          site_region(objects, to_double(q)) == f.object) {
-        p = to_double(q);
-        used.insert(key_of(p));
-        out.sites.push_back({p, f.object});
-        ++stats.lateral_splits;
+      // C-SEP': a site just under the foreign triangle, within the gap between the objects.
+      if (f.separation && separation_split(cell, site, tri, objects, f.object, q) && add_split_site(to_double(q), f.object))
         continue;
-      }
+      if (candidates.near_triangle(f.object, f.triangle, used, p, &cell) && add_split_site(p, f.object)) continue;
+      if (star_split(cell, site, tri, objects, f.object, q) && add_split_site(to_double(q), f.object)) continue;
       if (!candidates.near_triangle(f.object, f.triangle, used, p))
         throw Error(ErrorKind::ScaffoldFailed, "lateral split (S19): object " + std::to_string(f.object + 1) +
                                                    " has no unused interior maximum left for cell " + std::to_string(f.cell));
-      used.insert(key_of(p));
-      out.sites.push_back({p, f.object});
-      ++stats.lateral_splits;
+      add_split_site(p, f.object);  // unused: near_triangle skips sites
     }
     for (int cell : no_centre) {
       Vec3 p;

@@ -1,5 +1,6 @@
 #include "scaffold/scaffold_output.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "io/atomic_file.h"
@@ -60,6 +61,7 @@ nlohmann::json scaffold_json(const VoronoiScaffold& s) {
           {"perturbations", st.perturbations},
           {"degeneracies_seen", st.degeneracies_seen},
           {"centres", {{"site", st.centres_site}, {"vertex_average", st.centres_vertex_average}, {"kernel", st.centres_kernel}}},
+          {"patches_seen_from_outside", std::count(s.scaffold.centre_view.begin(), s.scaffold.centre_view.end(), int8_t{-1})},
           {"exact_clips", st.exact_clips},
           {"invariants", inv},
           {"ok", s.ok()}};

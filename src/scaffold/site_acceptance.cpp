@@ -59,6 +59,26 @@ struct MeetTester {
   }
 };
 
+// The triangles of object `own` in `in_cell` that break STAR from `centre`: zero orientation, or a sign other than
+// the first nonzero one's (all front-facing or all back-facing is accepted).
+std::vector<const TriangleRef*> star_breakers(const std::vector<SurfaceObject>& objects, int own,
+                                              const std::vector<TriangleRef>& in_cell, const QPoint& centre, bool first_only) {
+  std::vector<const TriangleRef*> out;
+  int sigma = 0;
+  for (const TriangleRef& r : in_cell) {
+    if (r.object != own) continue;
+    const SurfaceMesh& m = objects[r.object].mesh;
+    const Tri& t = m.triangles[r.triangle];
+    const int s = orient(centre, to_q(m.vertices[t[0]]), to_q(m.vertices[t[1]]), to_q(m.vertices[t[2]]));
+    if (sigma == 0 && s != 0) sigma = s;
+    if (s == 0 || s != sigma) {
+      out.push_back(&r);
+      if (first_only) break;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 CellContents cell_contents(const std::vector<SurfaceObject>& objects, const SiteDiagram& diagram,
@@ -98,29 +118,6 @@ std::vector<std::vector<QPlane>> star_constraints(const std::vector<SurfaceObjec
   return out;
 }
 
-namespace {
-
-// The own triangles of cell c that break STAR from `centre`: zero orientation, or a sign other than the first
-// triangle's (all front-facing or all back-facing is accepted).
-std::vector<const TriangleRef*> star_breakers(const std::vector<SurfaceObject>& objects, int own,
-                                              const std::vector<TriangleRef>& in_cell, const QPoint& centre, bool first_only) {
-  std::vector<const TriangleRef*> out;
-  int sigma = 0;
-  for (const TriangleRef& r : in_cell) {
-    if (r.object != own) continue;
-    const SurfaceMesh& m = objects[r.object].mesh;
-    const Tri& t = m.triangles[r.triangle];
-    const int s = orient(centre, to_q(m.vertices[t[0]]), to_q(m.vertices[t[1]]), to_q(m.vertices[t[2]]));
-    if (sigma == 0 && s != 0) sigma = s;
-    if (s == 0 || s != sigma) {
-      out.push_back(&r);
-      if (first_only) break;
-    }
-  }
-  return out;
-}
-
-}  // namespace
 
 std::vector<AcceptanceFailure> acceptance(const std::vector<SurfaceObject>& objects, const std::vector<Site>& sites,
                                           const CellContents& contents, const std::vector<QPoint>& centres) {

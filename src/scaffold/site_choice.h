@@ -2,8 +2,9 @@
 // The trouble is diagnosed exactly from the cell's own polytopes:
 //   Star:     no point of the cell sees every own triangle front-facing, nor every one back-facing (both star
 //             kernels, the cell cut by the STAR half-spaces or by all of them reversed, are empty): the surface
-//             patch itself must be divided at a triangle back-facing from the site: the caller inserts that triangle's pole if it lies in the cell, else the usable inner maximum
-//             in the cell nearest the triangle, else star_split's point under the triangle;
+//             patch itself must be divided at a triangle back-facing from the site: the caller inserts that
+//             triangle's pole if it lies in the cell, else the usable inner maximum in the cell nearest the
+//             triangle, else star_split's point under the triangle;
 //   Conflict: a star kernel and the centre kernel K(C) (radial_scaffold.h) are both non-empty but disjoint: the
 //             cell is too long for its patch (measured on the real models: it reaches far out of the object, where
 //             K(C) lies, while the patch wants its centre under the surface). The cell is cut just beyond its
@@ -15,7 +16,8 @@
 //             qualifies, the caller splits laterally as for Star, at the triangle whose half-space K(C)'s vertex
 //             average violates most;
 //   Centre:   K(C) itself is empty or flat: the new site is the cell's vertex average.
-// A new site must lie strictly inside the cell (so that the cell really is split) and differ from every site; it
+// A new site must lie strictly inside the cell (so that the cell really is split; the C-SEP' split below is the
+// exception) and differ from every site; it
 // belongs to the object containing it, or, outside every object, to the split cell's object (Site::exterior).
 //
 // Arithmetic: exact decisions; split points are vertex averages rounded to the nearest double.

@@ -10,6 +10,7 @@
 #include "examples/generators.h"
 #include "invariants/mesh_invariants.h"
 #include "scaffold/build_scaffold.h"
+#include "scaffold/scaffold_output.h"
 #include "scaffold/site_acceptance.h"
 #include "scaffold_support.h"
 
@@ -93,9 +94,8 @@ TEST(SiteChoice, CoarseThickToriBuildWithEveryInvariant) {
 }
 
 TEST(SiteChoice, ToriAcrossANarrowGapBuildWithEveryInvariant) {
-  // Two tori 0.01 apart: before a C-SEP' split went just under the foreign triangle (and before STAR accepted a patch
-  // seen from outside) the loop hit the 200-site bound with 12 cells failing, most of them separation (measured,
-  // 32 s); now about 40 sites.
+  // Two tori 0.01 apart: before a C-SEP' split went just under the foreign triangle the loop hit the 200-site bound
+  // with 12 cells failing, the first a separation failure (measured, 32 s); now about 40 sites.
   const auto objects = objects_of({examples::torus({0, 0, 0}, 1.0, 0.3, 24, 12), examples::torus({2.61, 0, 0}, 1.0, 0.3, 24, 12)});
   const VoronoiScaffold s = build_voronoi_scaffold(objects, domain_of(objects), testing::traced());
   for (const auto& r : s.invariants) EXPECT_TRUE(r.ok()) << r.id;
@@ -104,9 +104,11 @@ TEST(SiteChoice, ToriAcrossANarrowGapBuildWithEveryInvariant) {
   for (const Site& site : s.sites) EXPECT_EQ(site_region(objects, site.position), site.exterior ? -1 : site.object);
   EXPECT_TRUE(check_jacobians(to_hex_mesh(s.scaffold)).ok());
   EXPECT_LT(s.sites.size(), 100u);
-  int back_facing = 0;  // cells whose patch is seen from outside its object (the half of STAR added)
+  // The report counts the cells whose centre sees the patch from outside its object (none here: the C-SEP' split
+  // is what this input needed).
+  int back_facing = 0;
   for (int8_t view : s.scaffold.centre_view) back_facing += view < 0;
-  RecordProperty("back_facing_cells", back_facing);
+  EXPECT_EQ(scaffold_json(s)["patches_seen_from_outside"].get<int>(), back_facing);
 }
 
 }  // namespace
