@@ -1,6 +1,7 @@
 #include "scaffold/block_quality.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 
 #include "quality/jacobian.h"
@@ -24,14 +25,19 @@ Vec3 trilinear(const HexPoints& p, double u, double v, double w) {
 double block_quality(const HexMesh& blocks, size_t b) { return block_quality(hex_points(blocks, b)); }
 
 double block_quality(const HexPoints& p) {
+  // The (kSub + 1)^3 lattice points once; each sub-hex takes its corners from them.
+  std::array<Vec3, (kSub + 1) * (kSub + 1) * (kSub + 1)> lattice;
+  auto at = [](int i, int j, int k) { return (k * (kSub + 1) + j) * (kSub + 1) + i; };
+  for (int k = 0; k <= kSub; ++k)
+    for (int j = 0; j <= kSub; ++j)
+      for (int i = 0; i <= kSub; ++i)
+        lattice[at(i, j, k)] = trilinear(p, double(i) / kSub, double(j) / kSub, double(k) / kSub);
   double worst = scaled_jacobian(p);
   for (int k = 0; k < kSub; ++k)
     for (int j = 0; j < kSub; ++j)
       for (int i = 0; i < kSub; ++i) {
         HexPoints q;
-        for (int c = 0; c < 8; ++c)
-          q[c] = trilinear(p, double(i + kOffset[c][0]) / kSub, double(j + kOffset[c][1]) / kSub,
-                           double(k + kOffset[c][2]) / kSub);
+        for (int c = 0; c < 8; ++c) q[c] = lattice[at(i + kOffset[c][0], j + kOffset[c][1], k + kOffset[c][2])];
         worst = std::min(worst, scaled_jacobian(q));
       }
   return worst;

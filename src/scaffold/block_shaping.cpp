@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <utility>
 #include <vector>
 
+#include "core/parallel.h"
 #include "invariants/mesh_invariants.h"
 #include "quality/jacobian.h"
 #include "scaffold/block_quality.h"
@@ -12,6 +14,19 @@
 namespace hexref::scaffold {
 
 namespace {
+
+// The 26 unit directions to the neighbours of a lattice point. Axis steps alone left spot beside torus with 11
+// blocks below 0.05 (a flat corner often needs a move along no axis); these, with steps up to 1/2 of the mean edge,
+// left none below 0.2 (measured).
+const std::array<Vec3, 26> kDirections = [] {
+  std::array<Vec3, 26> d;
+  int n = 0;
+  for (int i = -1; i <= 1; ++i)
+    for (int j = -1; j <= 1; ++j)
+      for (int k = -1; k <= 1; ++k)
+        if (i || j || k) d[n++] = (1.0 / std::sqrt(double(i * i + j * j + k * k))) * Vec3{double(i), double(j), double(k)};
+  return d;
+}();
 
 class Shaper {
  public:
@@ -52,19 +67,25 @@ class Shaper {
   std::vector<std::array<bool, 3>> free_;
   std::vector<double> quality_;
 
-  // The blocks around v with v at p: their smallest quality, or -2 when a corner is not positive (exact).
-  double around(uint32_t v, const Vec3& p, std::vector<double>* each = nullptr) const {
+  // The blocks around v with v at p: their smallest quality, or -2 when a corner is not positive (exact). Stops
+  // at the first block not above `bound` (returning its quality): such a move cannot be the best one.
+  double around(uint32_t v, const Vec3& p, double bound) const {
     double worst = 2;
     for (uint32_t i = start_[v]; i < start_[v + 1]; ++i) {
-      HexPoints x = hex_points(m_, items_[i]);
-      for (int k = 0; k < 8; ++k)
-        if (m_.hexes[items_[i]][k] == v) x[k] = p;
-      if (!corners_positive_exact(x)) return -2;
-      const double q = block_quality(x);
-      if (each) each->push_back(q);
+      const double q = block_quality(moved(items_[i], v, p));
+      if (q <= bound) return q;
       worst = std::min(worst, q);
     }
+    for (uint32_t i = start_[v]; i < start_[v + 1]; ++i)
+      if (!corners_positive_exact(moved(items_[i], v, p))) return -2;
     return worst;
+  }
+
+  HexPoints moved(uint32_t block, uint32_t v, const Vec3& p) const {
+    HexPoints x = hex_points(m_, block);
+    for (int k = 0; k < 8; ++k)
+      if (m_.hexes[block][k] == v) x[k] = p;
+    return x;
   }
 
   bool improve(uint32_t v) {
@@ -79,17 +100,19 @@ class Shaper {
     }
     length /= edges;
     const Vec3 from = m_.vertices[v];
-    for (double f : {0.25, 0.125, 0.0625, 0.03125}) {
-      double best = base;
+    for (double f : {0.5, 0.25, 0.125, 0.0625, 0.03125, 0.015625}) {
+      std::array<Vec3, kDirections.size()> p;
+      std::array<double, kDirections.size()> q;
+      parallel_for(size_t{0}, kDirections.size(), [&](size_t d) {
+        p[d] = from;
+        for (int a = 0; a < 3; ++a)
+          if (free_[v][a]) p[d][a] += f * length * kDirections[d][a];
+        q[d] = p[d] == from ? -2 : around(v, p[d], base);
+      });
+      double best = base;  // the first best direction, whatever the thread count
       Vec3 best_p = from;
-      for (int a = 0; a < 3; ++a)
-        for (double sign : {1.0, -1.0}) {
-          if (!free_[v][a]) continue;
-          Vec3 p = from;
-          p[a] += sign * f * length;
-          const double q = around(v, p);
-          if (q > best) best = q, best_p = p;
-        }
+      for (size_t d = 0; d < kDirections.size(); ++d)
+        if (q[d] > best) best = q[d], best_p = p[d];
       if (best > base) {
         m_.vertices[v] = best_p;
         for (uint32_t i = start_[v]; i < start_[v + 1]; ++i) quality_[items_[i]] = block_quality(m_, items_[i]);

@@ -1,12 +1,14 @@
 // Helpers for the scaffold tests: objects from generated surfaces, validated as `hexref mesh` does.
 #pragma once
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "examples/generators.h"
 #include "input/domain.h"
 #include "input/load_input.h"
 #include "scaffold/build_scaffold.h"
@@ -32,6 +34,22 @@ inline ScaffoldOptions traced() {
     };
   }
   return o;
+}
+
+// A torus tilted by `angle` about the x axis, then moved to `at`.
+inline SurfaceMesh tilted_torus(Vec3 at, double R, double r, int nu, int nv, double angle) {
+  SurfaceMesh m = examples::torus({0, 0, 0}, R, r, nu, nv);
+  for (Vec3& p : m.vertices) {
+    const double y = p.y * std::cos(angle) - p.z * std::sin(angle), z = p.y * std::sin(angle) + p.z * std::cos(angle);
+    p = Vec3{p.x, y, z} + at;
+  }
+  return m;
+}
+
+// Two coarse, thick, tilted tori side by side (the scaffold property test's hardest shapes).
+inline std::vector<SurfaceObject> coarse_thick_tori() {
+  return objects_of({tilted_torus({0.011, 0.017, 0.003}, 0.4, 0.18, 12, 7, 0.3),
+                     tilted_torus({1.261, 0.017, 0.003}, 0.42, 0.17, 14, 8, 1.1)});
 }
 
 inline Box3 domain_of(const std::vector<SurfaceObject>& objects) { return cube_around(domain_from_margin(objects, 0.1)); }

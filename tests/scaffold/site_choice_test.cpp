@@ -65,22 +65,11 @@ TEST(SiteChoice, SiteRegionIsExact) {
   EXPECT_EQ(site_region(objects, {1, 0, 0}), -1);
 }
 
-// A torus tilted by `angle` about the x axis, then moved to `at`.
-SurfaceMesh tilted_torus(Vec3 at, double R, double r, int nu, int nv, double angle) {
-  SurfaceMesh m = examples::torus({0, 0, 0}, R, r, nu, nv);
-  for (Vec3& p : m.vertices) {
-    const double y = p.y * std::cos(angle) - p.z * std::sin(angle), z = p.y * std::sin(angle) + p.z * std::cos(angle);
-    p = Vec3{p.x, y, z} + at;
-  }
-  return m;
-}
-
 TEST(SiteChoice, CoarseThickToriBuildWithEveryInvariant) {
   // Two coarse, thick, tilted tori side by side (the property test's hardest shapes): before the split sites were
   // taken inside the failing cell this ran into the 200-site bound (scaffold-failed). It also needs the check of
   // the scaffold rounded to doubles (one perturbation here).
-  const auto objects = objects_of({tilted_torus({0.011, 0.017, 0.003}, 0.4, 0.18, 12, 7, 0.3),
-                                   tilted_torus({1.261, 0.017, 0.003}, 0.42, 0.17, 14, 8, 1.1)});
+  const auto objects = testing::coarse_thick_tori();
   const VoronoiScaffold s = build_voronoi_scaffold(objects, domain_of(objects), testing::traced());
   for (const auto& r : s.invariants) EXPECT_TRUE(r.ok()) << r.id;
   EXPECT_EQ(s.invariants.size(), 7u);
