@@ -324,7 +324,10 @@ int cmd_mesh(const std::vector<std::string>& argv) {
   if (!scaffold_section.is_null()) report["scaffold"] = scaffold_section;
   report["resources"] = {{"estimated_boundary_leaves", estimate.boundary_leaves}, {"estimated_leaves", estimate.leaves}, {"estimated_hexes", estimate.hexes},
                          {"estimated_bytes", estimate.bytes}, {"estimated_levels", estimate.levels},
-                         {"max_memory", max_memory}};
+                         {"max_memory", max_memory},
+                         // from the cell tree actually built: what a scaffold run is checked against
+                         {"tree_estimated_hexes", result.tree_estimate.hexes},
+                         {"tree_estimated_bytes", result.tree_estimate.bytes}};
   CommitGroup outputs_together;  // every output appears at the end, or none (io/atomic_file.h)
   if (args.has("--report"))
     write_file_atomically(*args.value("--report"), [&](std::FILE* f) { std::fputs((report.dump(2) + "\n").c_str(), f); });

@@ -222,7 +222,8 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
     throw Error(ErrorKind::BadOption, "levels plus extra levels exceed " + std::to_string(Lattice::kMaxLevels));
 
   std::vector<const SurfaceMesh*> meshes;
-  for (const SurfaceObject& o : input.objects) meshes.push_back(&o.mesh);
+  double triangles = 0;
+  for (const SurfaceObject& o : input.objects) meshes.push_back(&o.mesh), triangles += double(o.mesh.triangles.size());
   check_memory_estimate(estimate_resources(meshes, input.domain, levels, options.split), options.max_memory);
 
   say("octree");
@@ -252,6 +253,18 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
     });
     result.tree = tree.stats();
     clock.lap("subdivision");
+    // The tree's counts give the estimate again; on a scaffold only they are right (resource_estimate.h).
+    auto from_tree = [&](int deeper) {
+      return estimate_from_tree(attempt_levels, double(result.tree.leaves), double(result.tree.boundary_leaves),
+                                triangles, deeper);
+    };
+    result.tree_estimate = from_tree(0);
+    if (input.scaffold) check_memory_estimate(result.tree_estimate, options.max_memory);
+    auto deeper_fits = [&] {
+      const double bytes = input.scaffold ? from_tree(1).bytes
+                                          : estimate_resources(meshes, input.domain, attempt_levels + 1, options.split).bytes;
+      return options.max_memory == 0 || bytes <= double(options.max_memory);
+    };
     say("classification");
     const RoundedTolerance attempt_tolerance = tolerance_from_levels(attempt_levels, longest);
     result.classification = {};
@@ -277,9 +290,7 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
     }
     // S38: a cut piece no centre makes positive (a tunnel piece bent by a skewed scaffold block, measured) is not
     // a basic case at this resolution: one level deeper, while the budget and the memory limit allow.
-    if (options.topology_raise && result.final_split.inverted_pieces > 0 && extra < options.extra_levels &&
-        (options.max_memory == 0 ||
-         estimate_resources(meshes, input.domain, attempt_levels + 1, options.split).bytes <= double(options.max_memory))) {
+    if (options.topology_raise && result.final_split.inverted_pieces > 0 && extra < options.extra_levels && deeper_fits()) {
       result.raise_reason = std::to_string(result.final_split.inverted_pieces) + " cut piece(s) inverted at " +
                             std::to_string(attempt_levels) + " levels";
       continue;
@@ -291,8 +302,7 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
       std::vector<InterfaceTopology> topology;
       if (!check_interfaces(result.mesh, result.parent_region, input.euler, topology).ok()) {
         if (!deepest && options.topology_raise && extra < options.extra_levels) {
-          const ResourceEstimate deeper = estimate_resources(meshes, input.domain, attempt_levels + 1, options.split);
-          if (options.max_memory == 0 || deeper.bytes <= static_cast<double>(options.max_memory)) {
+          if (deeper_fits()) {
             result.raise_reason = "an interface's topology differed from its surface's (I-IFACE) at " +
                                   std::to_string(attempt_levels) + " levels";
             raised_for_topology.push_back(extra);

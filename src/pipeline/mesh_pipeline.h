@@ -19,6 +19,7 @@
 #include "features/feature_capture.h"
 #include "features/feature_detection.h"
 #include "invariants/mesh_invariants.h"
+#include "pipeline/resource_estimate.h"
 #include "quality/jacobian.h"
 #include "smooth/centroid_smoothing.h"
 #include "smooth/crease_fit.h"
@@ -104,6 +105,7 @@ struct MeshResult {
   Box3 domain;
   std::vector<int> parent_region;  // per object
   CellTreeStats tree;
+  ResourceEstimate tree_estimate;  // the resource model from the last attempt's tree (resource_estimate.h)
   ClassificationStats classification;
   FinalSplitStats final_split;
   FeatureStats features;

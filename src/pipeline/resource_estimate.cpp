@@ -61,7 +61,17 @@ ResourceEstimate estimate_resources(const std::vector<const SurfaceMesh*>& surfa
     triangles += static_cast<double>(s->triangles.size());
   }
   const double uniform = per_axis * per_axis * per_axis;
-  e.leaves = split == SplitMode::Uniform ? uniform : std::min(uniform, kLeavesPerBoundary * e.boundary_leaves + 8);
+  const double leaves =
+      split == SplitMode::Uniform ? uniform : std::min(uniform, kLeavesPerBoundary * e.boundary_leaves + 8);
+  return estimate_from_tree(levels, leaves, e.boundary_leaves, triangles);
+}
+
+ResourceEstimate estimate_from_tree(int levels, double leaves, double boundary_leaves, double triangles, int deeper) {
+  ResourceEstimate e;
+  const double growth = std::ldexp(1.0, 2 * deeper);
+  e.levels = levels + deeper;
+  e.boundary_leaves = growth * boundary_leaves;
+  e.leaves = growth * leaves;
   e.hexes = kHexesPerLeaf * e.leaves + kExtraHexesPerBoundaryLeaf * std::min(e.boundary_leaves, e.leaves);
   e.bytes = kBaseBytes + kBytesPerHex * e.hexes + kBytesPerTriangle * triangles;
   return e;

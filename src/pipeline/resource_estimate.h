@@ -32,6 +32,12 @@ struct ResourceEstimate {
 ResourceEstimate estimate_resources(const std::vector<const SurfaceMesh*>& surfaces, const Box3& domain, int levels,
                                     SplitMode split);
 
+// The same model from a built cell tree's leaf counts: on a hex scaffold the cuboid's cell size does not apply (the
+// lattice cells of small blocks are much finer; measured on spot beside torus: 12,014 hexes estimated before the
+// tree, 3,579,016 made), so the pipeline checks again once the tree is there (spec/resources.md). `deeper` levels
+// below the tree scale the counts by 4 per level (the leaves follow the surface's area).
+ResourceEstimate estimate_from_tree(int levels, double leaves, double boundary_leaves, double triangles, int deeper = 0);
+
 // `hexref tet2hex` (S89): TetGen makes 2.0-3.2 tets per domain volume / max_volume in the measured runs (about
 // 550 bytes of peak memory per tet, TetGen and the 4 hexes per tet together): tets = 3.5 V / max_volume,
 // hexes = 4 tets, bytes = 16 MiB + 600 per tet (spec/resources.md). levels is left 0.

@@ -3,6 +3,8 @@
 // absurd request, and the pipeline re-checks before each raised attempt.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "core/error.h"
 #include "examples/generators.h"
 #include "input/domain.h"
@@ -120,6 +122,35 @@ TEST(ResourceGuardCli, ATolerancePassesTheGuardThroughItsLevels) {
                                        "--max-memory", "2G", "--report", f.report.string()});
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
   EXPECT_NE(read_text(f.report).find("estimated_hexes"), std::string::npos);
+}
+
+// On a Voronoi scaffold the lattice cells of the small blocks are much finer than the cuboid's at the same levels,
+// so the estimate before meshing is low; the pipeline checks the estimate from the cell tree it built (measured on
+// spot beside torus: 12,014 hexes estimated, 3,579,016 made, 3,843,488 from the tree). A limit between the two is
+// refused with nothing written.
+TEST(ResourceGuardCli, AScaffoldRunIsCheckedAgainstItsCellTree) {
+  const fs::path dir = scratch_dir("guard-scaffold");
+  const fs::path surface = dir / "two.off", mesh = dir / "out.vtu", report = dir / "report.json";
+  ASSERT_EQ(run_hexref({"example", "two-ellipsoids", "-o", surface.string()}).exit_code, 0);
+  const CommandResult ok = run_hexref({"mesh", surface.string(), "-o", mesh.string(), "--levels", "6", "--report",
+                                       report.string(), "--smooth", "0"});
+  ASSERT_EQ(ok.exit_code, 0) << ok.output;
+  const nlohmann::json j = nlohmann::json::parse(read_text(report));
+  ASSERT_EQ(j["parameters"]["scaffold"], "voronoi");
+  const auto& res = j["resources"];
+  const double hexes = j["mesh"]["hexes"].get<double>(), tree_hexes = res["tree_estimated_hexes"].get<double>();
+  EXPECT_GT(tree_hexes, 0.9 * hexes);
+  EXPECT_LT(tree_hexes, 1.2 * hexes);
+  const double before = res["estimated_bytes"].get<double>(), tree = res["tree_estimated_bytes"].get<double>();
+  ASSERT_LT(before, 0.9 * tree) << res;  // else this input does not show the difference
+  for (const auto& e : entries(dir))
+    if (e != "two.off") fs::remove(dir / e);  // the first run's outputs (the mesh, its hanging-node list, the report)
+  const std::string limit = std::to_string(static_cast<uint64_t>((before + tree) / 2));
+  const CommandResult r = run_hexref({"mesh", surface.string(), "-o", mesh.string(), "--levels", "6", "--report",
+                                      report.string(), "--smooth", "0", "--max-memory", limit});
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("error [resource-limit]"), std::string::npos) << r.output;
+  EXPECT_EQ(entries(dir), (std::vector<std::string>{"two.off"}));
 }
 
 TEST(ResourceGuardCli, Tet2hexIsGuardedToo) {
