@@ -300,11 +300,16 @@ int cmd_mesh(const std::vector<std::string>& argv) {
   if (stop_after_scaffold) return mesh_stop_after_scaffold(args, input, notes, pin, scaffold == "voronoi", parameters);
   nlohmann::json scaffold_section;
   if (scaffold == "voronoi") {
-    if (!args.has("--quiet") && ::isatty(2)) std::fprintf(stderr, "hexref: voronoi scaffold...\n");
+    const bool show_scaffold = !args.has("--quiet") && ::isatty(2);
+    if (show_scaffold) std::fprintf(stderr, "hexref: voronoi scaffold...\n");
+    std::function<void(const std::string&)> scaffold_progress;
+    if (show_scaffold) scaffold_progress = [](const std::string& line) { std::fprintf(stderr, "hexref: %s\n", line.c_str()); };
     try {
       // auto bounds the site loop lower: the shared real models need 42-217 sites and their blocks do not yet pass
       // I-SCAF-SJ (spec/scaffold.md), and the cuboid is waiting.
-      pin.scaffold = voronoi_blocks(pin, scaffold_section, scaffold_option == "auto" ? kAutoMaxSites : scaffold::ScaffoldOptions{}.max_sites);
+      pin.scaffold = voronoi_blocks(pin, scaffold_section,
+                                    scaffold_option == "auto" ? kAutoMaxSites : scaffold::ScaffoldOptions{}.max_sites,
+                                    scaffold_progress);
     } catch (const Error& e) {
       // Asked for by name: the error stands. Chosen by auto: the cuboid start, said on the terminal and in the report.
       if (scaffold_option == "voronoi" || e.kind() != ErrorKind::ScaffoldFailed) throw;

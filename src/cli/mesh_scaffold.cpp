@@ -27,14 +27,16 @@ scaffold::VoronoiScaffold cuboid_scaffold(const Box3& box) {
 
 }  // namespace
 
-std::shared_ptr<const HexScaffold> voronoi_blocks(const PipelineInput& pin, nlohmann::json& section, int max_sites) {
+std::shared_ptr<const HexScaffold> voronoi_blocks(const PipelineInput& pin, nlohmann::json& section, int max_sites,
+                                                  const std::function<void(const std::string&)>& progress) {
   scaffold::ScaffoldOptions options;
   options.max_sites = max_sites;
+  if (progress) options.progress = [&](const std::string& line) { progress("voronoi scaffold: " + line); };
   const scaffold::VoronoiScaffold s = scaffold::build_voronoi_scaffold(pin.objects, pin.domain, options);
   section = scaffold::scaffold_json(s);
   for (const auto& r : s.invariants)
     if (!r.ok()) throw Error(ErrorKind::ScaffoldFailed, "the Voronoi scaffold fails " + r.id + ": " + r.description);
-  const scaffold::MeshingBlocks m = scaffold::meshing_blocks(s.scaffold, pin.domain);
+  const scaffold::MeshingBlocks m = scaffold::meshing_blocks(s.scaffold, pin.domain, progress);
   section["rounded_jacobians"] = invariant_json(m.rounded_jacobians);
   if (!m.rounded_jacobians.ok())
     throw Error(ErrorKind::ScaffoldFailed, "the Voronoi scaffold rounded to doubles has " +

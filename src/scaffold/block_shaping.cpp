@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -125,7 +127,8 @@ class Shaper {
 
 }  // namespace
 
-BlockShapingStats shape_blocks(HexMesh& blocks, const Box3& domain, double target, int sweeps) {
+BlockShapingStats shape_blocks(HexMesh& blocks, const Box3& domain, double target, int sweeps,
+                               const ShapingProgress& progress) {
   BlockShapingStats stats;
   Shaper shaper(blocks, domain);
   auto measure = [&](double& worst, int& below) {
@@ -134,6 +137,16 @@ BlockShapingStats shape_blocks(HexMesh& blocks, const Box3& domain, double targe
   };
   measure(stats.min_quality_before, stats.blocks_below_target_before);
   for (; stats.sweeps < sweeps; ++stats.sweeps) {
+    if (progress) {
+      double worst;
+      int below;
+      measure(worst, below);
+      if (below == 0) break;
+      char line[120];
+      std::snprintf(line, sizeof line, "block shaping: sweep %d, %d blocks below %g, worst %.4f", stats.sweeps + 1,
+                    below, target, worst);
+      progress(line);
+    }
     const int64_t kept = shaper.sweep(target);
     if (kept == 0) break;
     stats.moves += kept;
@@ -142,12 +155,12 @@ BlockShapingStats shape_blocks(HexMesh& blocks, const Box3& domain, double targe
   return stats;
 }
 
-MeshingBlocks meshing_blocks(const ExactScaffold& scaffold, const Box3& domain) {
+MeshingBlocks meshing_blocks(const ExactScaffold& scaffold, const Box3& domain, const ShapingProgress& progress) {
   MeshingBlocks out;
   out.blocks = to_hex_mesh(scaffold);
   out.rounded_jacobians = check_jacobians(out.blocks);
   if (!out.rounded_jacobians.ok()) return out;
-  out.shaping = shape_blocks(out.blocks, domain, kBlockShapingTarget, kBlockShapingSweeps);
+  out.shaping = shape_blocks(out.blocks, domain, kBlockShapingTarget, kBlockShapingSweeps, progress);
   out.shaped_jacobians = check_jacobians(out.blocks);  // the shaping's gate, checked again as the stage's invariant
   if (!out.shaped_jacobians.ok()) return out;
   out.quality = check_block_quality(out.blocks);

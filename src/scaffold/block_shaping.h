@@ -16,6 +16,8 @@
 // the 26 moves of one step are tried in parallel and the first best kept, so the result is the same for any thread count.
 #pragma once
 #include <cstdint>
+#include <functional>
+#include <string>
 
 #include "core/hex_mesh.h"
 #include "core/invariant_report.h"
@@ -31,7 +33,10 @@ struct BlockShapingStats {
 };
 
 // Moves points of `blocks` while some block's quality is below `target`, at most `sweeps` passes.
-BlockShapingStats shape_blocks(HexMesh& blocks, const Box3& domain, double target, int sweeps);
+// `progress` (optional) gets one line per sweep.
+using ShapingProgress = std::function<void(const std::string&)>;
+BlockShapingStats shape_blocks(HexMesh& blocks, const Box3& domain, double target, int sweeps,
+                               const ShapingProgress& progress = {});
 
 // Blocks below this are shaped; I-SCAF-SJ's bound (block_quality.h) is lower.
 constexpr double kBlockShapingTarget = 0.2;
@@ -45,6 +50,6 @@ struct MeshingBlocks {
   BlockShapingStats shaping;
   bool ok() const { return rounded_jacobians.ok() && shaped_jacobians.ok() && quality.ok(); }
 };
-MeshingBlocks meshing_blocks(const ExactScaffold& scaffold, const Box3& domain);
+MeshingBlocks meshing_blocks(const ExactScaffold& scaffold, const Box3& domain, const ShapingProgress& progress = {});
 
 }  // namespace hexref::scaffold

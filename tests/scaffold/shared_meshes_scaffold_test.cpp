@@ -1,7 +1,9 @@
 // The Voronoi scaffold on real models placed side by side with touching bounding boxes (issue 5 acceptance):
 // 2, 3 and 5 objects. Runs only when ../shared/data/meshes is present AND HEXREF_SCAFFOLD_SHARED=1: on these
 // models the lateral splits take 0.5-3.5 minutes (spec/scaffold.md, measured), too slow for the default suite.
-// Outcome asserted: a scaffold with every invariant (measured: 42, 86 and 217 sites).
+// Outcome asserted: a scaffold with every invariant (measured: 42, 86 and 217 sites). SharedMeshesOnScaffold.*
+// (same switch) meshes them through the CLI on their Voronoi scaffold at `--levels 4` with the full check: every
+// invariant, one region per object plus the exterior (measured: spot beside torus 1.5 min, with fuze 13 min).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,9 +13,11 @@
 
 #include "core/error.h"
 #include "io/surface_readers.h"
+#include "io/surface_writers.h"
 #include "scaffold/build_scaffold.h"
 #include "scaffold_support.h"
 #include "support/test_support.h"
+#include "../pipeline/pipeline_support.h"
 
 namespace hexref::scaffold {
 namespace {
@@ -58,6 +62,32 @@ void expect_scaffold(const std::vector<std::string>& names) {
   ::testing::Test::RecordProperty("sites", static_cast<int>(s.sites.size()));
   ::testing::Test::RecordProperty("hexes", static_cast<int>(s.scaffold.hexes.size()));
 }
+
+void expect_mesh_on_scaffold(const std::vector<std::string>& names) {
+  if (hexref::testing::shared_meshes_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
+  if (!std::getenv("HEXREF_SCAFFOLD_SHARED")) GTEST_SKIP() << "slow: set HEXREF_SCAFFOLD_SHARED=1";
+  const std::filesystem::path dir = hexref::testing::scratch_dir("shared_on_scaffold_" + std::to_string(names.size()));
+  const std::vector<SurfaceMesh> meshes = side_by_side(names);
+  std::vector<std::string> files;
+  for (size_t i = 0; i < meshes.size(); ++i) {
+    files.push_back((dir / (std::to_string(i) + ".off")).string());
+    write_surface(files.back(), meshes[i]);
+  }
+  const hexref::testing::MeshRun r = hexref::testing::mesh_run(
+      files, dir / "m.vtu", {"--scaffold", "voronoi", "--levels", "4", "--check", "full"});
+  ASSERT_EQ(r.result.exit_code, 0) << r.result.output;
+  EXPECT_EQ(r.report["parameters"]["scaffold"], "voronoi");
+  hexref::testing::expect_all_invariants_ok(r.report);
+  EXPECT_EQ(r.report["accuracy"]["region_volumes"].size(), names.size() + 1);
+  for (const auto& v : r.report["accuracy"]["region_volumes"]) {
+    EXPECT_GT(v["mesh"].get<double>(), 0) << v;
+    ::testing::Test::RecordProperty("region" + std::to_string(v["region"].get<int>()) + "_relative_error",
+                                    std::to_string(v["relative_error"].get<double>()));
+  }
+}
+
+TEST(SharedMeshesOnScaffold, TwoObjects) { expect_mesh_on_scaffold({"spot.obj", "torus.obj"}); }
+TEST(SharedMeshesOnScaffold, ThreeObjects) { expect_mesh_on_scaffold({"spot.obj", "torus.obj", "fuze.ply"}); }
 
 TEST(SharedMeshesScaffold, TwoObjects) { expect_scaffold({"spot.obj", "torus.obj"}); }
 TEST(SharedMeshesScaffold, ThreeObjects) { expect_scaffold({"spot.obj", "torus.obj", "fuze.ply"}); }
