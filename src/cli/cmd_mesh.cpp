@@ -305,8 +305,8 @@ int cmd_mesh(const std::vector<std::string>& argv) {
     std::function<void(const std::string&)> scaffold_progress;
     if (show_scaffold) scaffold_progress = [](const std::string& line) { std::fprintf(stderr, "hexref: %s\n", line.c_str()); };
     try {
-      // auto bounds the site loop lower: the shared real models need 42-217 sites and their blocks do not yet pass
-      // I-SCAF-SJ (spec/scaffold.md), and the cuboid is waiting.
+      // auto bounds the site loop lower: the cuboid is waiting, and a scaffold of many sites makes a mesh far larger
+      // than the cuboid's at the same levels (the shared real models need 42-217 sites; spec/scaffold.md).
       pin.scaffold = voronoi_blocks(pin, scaffold_section,
                                     scaffold_option == "auto" ? kAutoMaxSites : scaffold::ScaffoldOptions{}.max_sites,
                                     scaffold_progress);
