@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <unordered_map>
+#include <vector>
 
 #include "core/error.h"
 #include "core/flat_map.h"
@@ -156,27 +157,25 @@ class MeshAssembler {
   // A BOUNDARY corner (within the band of the surface) may lie on either side (S38: B vertices can carry either
   // sign). Snapping one corner of a face that would make a bridge in both its cells removes the ambiguity.
   // Only corners whose every cell is a leaf at the leaf level are snapped, so that no coarse cell ever
-  // becomes a cut cell and every new cut face has a neighbour of the same level. On a hex scaffold, corners on a
-  // boundary shared by blocks are not snapped (their neighbourhood is not one block's lattice box).
+  // becomes a cut cell and every new cut face has a neighbour of the same level. On a hex scaffold, a corner on a
+  // boundary shared by blocks has its cells in several blocks: they are checked through every block's view of it,
+  // and only the Any rule applies there (the Simple and JoinsOnce tests read one block's 3x3x3 lattice box). A
+  // bridge such a corner could not remove was kept, and its piece inverted (measured: every inverted piece of
+  // the shared models' scaffold meshes, 1 and 2, came with as many kept bridges).
   enum class SnapRule { Any, Simple, JoinsOnce };
   bool snap_corner(const BlockPoint& bp, int inner, int outer, SnapRule rule) {
     const LatticeIndex p = bp.p;
     const uint64_t key = lattice_.key(bp.block, p);
     const CornerData& d = corners_.at(key);
     if (!(d.distance <= options_.snap_band) || snapped_.find(key) != nullptr) return false;  // once per corner
-    if (lattice_.on_shared_boundary(bp.block, p)) return false;
-    const uint32_t n = lattice_.n();
-    for (int o = 0; o < 8; ++o) {
-      const int64_t qi = int64_t(p.i) - ((o & 1) ? 0 : 1), qj = int64_t(p.j) - ((o & 2) ? 0 : 1),
-                    qk = int64_t(p.k) - ((o & 4) ? 0 : 1);
-      if (qi < 0 || qj < 0 || qk < 0 || qi >= n || qj >= n || qk >= n) continue;
-      const Cell& c = tree_.cells()[tree_.locate(bp.block, {uint32_t(qi), uint32_t(qj), uint32_t(qk)})];
-      if (c.level != tree_.leaf_level()) return false;
-      // Every cell around must stay a two-region cell of the same surface.
-      for (int k = 0; k < 8; ++k) {
-        const int r = region_at(tree_.corner_key(c, k));
-        if (r != inner && r != outer) return false;
-      }
+    if (lattice_.on_shared_boundary(bp.block, p)) {
+      if (rule != SnapRule::Any) return false;
+      std::vector<BlockPoint> views;
+      lattice_.representations(bp.block, p, views);
+      for (const BlockPoint& v : views)
+        if (!cells_around_may_snap(v, inner, outer)) return false;
+    } else if (!cells_around_may_snap(bp, inner, outer)) {
+      return false;
     }
     const int now = region_at(key);
     if (now != inner && now != outer) return false;
@@ -184,6 +183,25 @@ class MeshAssembler {
     if (rule == SnapRule::JoinsOnce && !joins_once(bp, now == inner ? outer : inner)) return false;
     snapped_[key] = now == inner ? outer : inner;
     ++stats_.snapped_corners;
+    return true;
+  }
+
+  // The cells of bp's block around the corner (those outside the block are another view's) are leaves at the leaf
+  // level whose corners all lie in `inner` or `outer`: a snap keeps them two-region cells of the same surface.
+  bool cells_around_may_snap(const BlockPoint& bp, int inner, int outer) const {
+    const LatticeIndex p = bp.p;
+    const uint32_t n = lattice_.n();
+    for (int o = 0; o < 8; ++o) {
+      const int64_t qi = int64_t(p.i) - ((o & 1) ? 0 : 1), qj = int64_t(p.j) - ((o & 2) ? 0 : 1),
+                    qk = int64_t(p.k) - ((o & 4) ? 0 : 1);
+      if (qi < 0 || qj < 0 || qk < 0 || qi >= n || qj >= n || qk >= n) continue;
+      const Cell& c = tree_.cells()[tree_.locate(bp.block, {uint32_t(qi), uint32_t(qj), uint32_t(qk)})];
+      if (c.level != tree_.leaf_level()) return false;
+      for (int k = 0; k < 8; ++k) {
+        const int r = region_at(tree_.corner_key(c, k));
+        if (r != inner && r != outer) return false;
+      }
+    }
     return true;
   }
 

@@ -55,6 +55,32 @@ TEST(ScaffoldMesh, SkewedBlocksMeshWithEveryInvariantInEveryOrientation) {
   }
 }
 
+// A bridge (S38) whose face corners all lie on a face shared by two blocks could not be snapped away before, so
+// it was kept and its cut piece inverted (MC33 case 3.2; the shared models' scaffold meshes had as many inverted
+// pieces as kept bridges, 1 and 2). Found by a search over 200 tori on skewed blocks at level 5 without raises:
+// 24 kept bridges and 24 inverted pieces before, none now. Four of them, with every invariant of the full check.
+TEST(ScaffoldMesh, BridgesOnSharedBlockFacesAreSnappedNotKept) {
+  struct Scene {
+    uint64_t blocks_seed;
+    Vec3 centre;
+    double R, r;
+  };
+  for (const Scene& s : {Scene{11, {0.366, 0.609, 0.451}, 0.206, 0.072}, Scene{18, {0.452, 0.609, 0.380}, 0.178, 0.093},
+                         Scene{23, {0.341, 0.451, 0.551}, 0.220, 0.080}, Scene{35, {0.517, 0.685, 0.532}, 0.227, 0.082}}) {
+    PipelineInput in = make_pipeline_input(prepare_objects({{"torus", examples::torus(s.centre, s.R, s.r, 32, 16)}}), kUnit);
+    in.scaffold = std::make_shared<HexScaffold>(testing::skewed_blocks(s.blocks_seed).scaffold);
+    MeshOptions o;
+    o.levels = 5;
+    o.smooth.steps = 0;
+    o.extra_levels = 0;  // the piece must be positive at this level, not one deeper
+    o.check = CheckLevel::Full;
+    const MeshResult r = run_mesh_pipeline(in, o, {});
+    EXPECT_EQ(r.final_split.bridges_kept, 0) << "blocks seed " << s.blocks_seed;
+    EXPECT_EQ(r.final_split.inverted_pieces, 0) << "blocks seed " << s.blocks_seed;
+    for (const InvariantReport& inv : r.invariants) EXPECT_TRUE(inv.ok()) << "blocks seed " << s.blocks_seed << ": " << inv.id;
+  }
+}
+
 // Measured: worst object error 0.145, 0.035, 0.0089 at levels 5, 6, 7 on the blocks (the cuboid: 0.201, 0.022,
 // 0.0037): second order, about a quarter per level.
 TEST(ScaffoldMesh, RegionVolumesConvergeLikeTheCuboids) {
