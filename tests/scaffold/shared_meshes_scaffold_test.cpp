@@ -3,7 +3,7 @@
 // models the lateral splits take 0.5-3.5 minutes (spec/scaffold.md, measured), too slow for the default suite.
 // Outcome asserted: a scaffold with every invariant (measured: 42, 86 and 217 sites). SharedMeshesOnScaffold.*
 // (same switch) meshes them through the CLI on their Voronoi scaffold at `--levels 4` with the full check: every
-// invariant, one region per object plus the exterior (measured: spot beside torus 1.5 min, with fuze 13 min).
+// invariant, one region per object plus the exterior (measured: 99 s, 133 s and 14 min for 2, 3 and 5 objects).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -88,6 +88,9 @@ void expect_mesh_on_scaffold(const std::vector<std::string>& names) {
 
 TEST(SharedMeshesOnScaffold, TwoObjects) { expect_mesh_on_scaffold({"spot.obj", "torus.obj"}); }
 TEST(SharedMeshesOnScaffold, ThreeObjects) { expect_mesh_on_scaffold({"spot.obj", "torus.obj", "fuze.ply"}); }
+TEST(SharedMeshesOnScaffold, FiveObjects) {
+  expect_mesh_on_scaffold({"spot.obj", "torus.obj", "fuze.ply", "openmeeg_brain.off", "fertility.off"});
+}
 
 TEST(SharedMeshesScaffold, TwoObjects) { expect_scaffold({"spot.obj", "torus.obj"}); }
 TEST(SharedMeshesScaffold, ThreeObjects) { expect_scaffold({"spot.obj", "torus.obj", "fuze.ply"}); }
