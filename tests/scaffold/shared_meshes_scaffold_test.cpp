@@ -3,7 +3,8 @@
 // models the lateral splits take 0.5-3.5 minutes (spec/scaffold.md, measured), too slow for the default suite.
 // Outcome asserted: a scaffold with every invariant (measured: 42, 86 and 217 sites). SharedMeshesOnScaffold.*
 // (same switch) meshes them through the CLI on their Voronoi scaffold at `--levels 4` with the full check: every
-// invariant, one region per object plus the exterior (measured: 99 s, 133 s and 14 min for 2, 3 and 5 objects).
+// invariant, one region per object plus the exterior (measured: 99 s and 133 s for 2 and 3 objects; 5 objects,
+// placed by a script 1 ulp differently, 14 min through the CLI).
 #include <gtest/gtest.h>
 
 #include <algorithm>
