@@ -3,8 +3,8 @@
 // nearly flat there, below I-SCAF-SJ (measured on spot beside torus: 79 of 858 blocks). The blocks are a conforming
 // hex mesh, so their points can move like any mesh vertex. A pattern search moves one point at a time (the points of
 // the blocks below the target, worst block first; steps of 1/2 to 1/64 of the blocks' mean edge length towards the
-// 26 lattice neighbours, the free coordinates only; the best of the first step length that improves) and keeps a move only when the smallest block quality
-// around the point (block_quality.h: sub-hexes two levels down, which sees a tri-linear map folding inside
+// 26 lattice neighbours, the free coordinates only; the best of the first step length that improves) and keeps a
+// move only when the smallest block quality around the point (block_quality.h: sub-hexes two levels down, which sees a tri-linear map folding inside
 // although its corners are positive) strictly rises and every block around it keeps its 8 corner determinants
 // positive (exact). A point on the domain box moves only within its box face (box edges and corners stay), so the
 // connectivity, the box boundary and I-SCAF-CONF stay as they were. (The mesh optimiser of smooth/, which judges
