@@ -5,9 +5,9 @@
 // the blocks below the target, worst block first; steps of 1/2 to 1/64 of the blocks' mean edge length towards the
 // 26 lattice neighbours, the free coordinates only; the best of the first step length that improves) and keeps a
 // move only when the smallest block quality around the point (block_quality.h: sub-hexes two levels down, which
-// sees a tri-linear map folding inside although its corners are positive) strictly rises and every block around it keeps its 8 corner determinants
-// positive (exact). A point on the domain box moves only within its box face (box edges and corners stay), so the
-// connectivity, the box boundary and I-SCAF-CONF stay as they were. (The mesh optimiser of smooth/, which judges
+// sees a tri-linear map folding inside although its corners are positive) strictly rises and every block around
+// it keeps its 8 corner determinants positive (exact). A point on the domain box moves only within its box face
+// (box edges and corners stay), so the connectivity, the box boundary and I-SCAF-CONF stay as they were. (The mesh optimiser of smooth/, which judges
 // a hex by its corners, was tried first: 79 -> 11 blocks below 0.05, and one block's interior folded, -0.016.)
 // The moved blocks are no longer the literal radial split: the separation and star tests are about the diagram and
 // its centres and were checked on it; meshing needs only conforming positive blocks (checked again after).
