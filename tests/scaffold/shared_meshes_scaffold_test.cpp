@@ -74,8 +74,10 @@ void expect_mesh_on_scaffold(const std::vector<std::string>& names) {
     files.push_back((dir / (std::to_string(i) + ".off")).string());
     write_surface(files.back(), meshes[i]);
   }
+  // HEXREF_SCAFFOLD_SHARED_LEVELS=L meshes at L levels instead (for convergence runs).
+  const char* levels = std::getenv("HEXREF_SCAFFOLD_SHARED_LEVELS");
   const hexref::testing::MeshRun r = hexref::testing::mesh_run(
-      files, dir / "m.vtu", {"--scaffold", "voronoi", "--levels", "4", "--check", "full"});
+      files, dir / "m.vtu", {"--scaffold", "voronoi", "--levels", levels ? levels : "4", "--check", "full"});
   ASSERT_EQ(r.result.exit_code, 0) << r.result.output;
   EXPECT_EQ(r.report["parameters"]["scaffold"], "voronoi");
   hexref::testing::expect_all_invariants_ok(r.report);
