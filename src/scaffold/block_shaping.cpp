@@ -137,11 +137,11 @@ BlockShapingStats shape_blocks(HexMesh& blocks, const Box3& domain, double targe
   };
   measure(stats.min_quality_before, stats.blocks_below_target_before);
   for (; stats.sweeps < sweeps; ++stats.sweeps) {
+    double worst;
+    int below;
+    measure(worst, below);
+    if (below == 0) break;
     if (progress) {
-      double worst;
-      int below;
-      measure(worst, below);
-      if (below == 0) break;
       char line[120];
       std::snprintf(line, sizeof line, "block shaping: sweep %d, %d blocks below %g, worst %.4f", stats.sweeps + 1,
                     below, target, worst);

@@ -126,7 +126,7 @@ TEST(ResourceGuardCli, ATolerancePassesTheGuardThroughItsLevels) {
 
 // On a Voronoi scaffold the lattice cells of the small blocks are much finer than the cuboid's at the same levels,
 // so the estimate before meshing is low; the pipeline checks the estimate from the cell tree it built (measured on
-// spot beside torus: 12,014 hexes estimated, 3,579,016 made, 3,843,488 from the tree). A limit between the two is
+// spot beside torus: 12,014 hexes estimated, 3,579,016 made, 3,843,488 from its tree's counts). A limit between the two is
 // refused with nothing written.
 TEST(ResourceGuardCli, AScaffoldRunIsCheckedAgainstItsCellTree) {
   const fs::path dir = scratch_dir("guard-scaffold");
