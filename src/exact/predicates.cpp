@@ -18,10 +18,10 @@ thread_local PredicateCounters counters;
 // The static bounds assume no underflow or overflow: outside this range (or for NaN) go exact.
 bool in_filter_range(double bound) { return bound > 0x1p-900 && bound < 0x1p+900; }
 
-// When the permanent is exactly zero and no difference is so small that a product of two could
-// underflow, every term has an exactly-zero factor (a rounded difference is zero iff the exact one is),
-// so the exact determinant is zero.
-bool tiny(double d) { return d != 0 && std::fabs(d) < 0x1p-450; }
+// When the permanent is exactly zero and no difference is so small that a product of three (orient3d's terms)
+// could underflow, every term has an exactly-zero factor (a rounded difference is zero iff the exact one is),
+// so the exact determinant is zero. (2^-340 cubed is above the smallest normal double, 2^-1022.)
+bool tiny(double d) { return d != 0 && std::fabs(d) < 0x1p-340; }
 
 Sign sign_of(const mpq_class& q) { return sign_of_int(sgn(q)); }
 

@@ -42,3 +42,12 @@ TEST(Orient2d, TinyAndHugeCoordinatesGoExact) {
 }
 
 }  // namespace hexref::exact
+
+namespace hexref::exact {
+// Differences of 2^-400 make products of three underflow to 0: the permanent is 0 while the determinant is not.
+TEST(Orient3d, TinyScaleIsNotTakenForZero) {
+  const double s = 0x1p-400;
+  EXPECT_EQ(orient3d({0, 0, 0}, {s, 0, 0}, {0, s, 0}, {0, 0, s}), Sign::Positive);
+  EXPECT_EQ(orient3d({0, 0, 0}, {0, s, 0}, {s, 0, 0}, {0, 0, s}), Sign::Negative);
+}
+}  // namespace hexref::exact
