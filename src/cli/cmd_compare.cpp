@@ -26,7 +26,8 @@ nlohmann::json summary_json(const std::string& file, const MeshSummary& s, bool 
   nlohmann::json j = {{"file", file}, {"hexes", s.hexes}, {"vertices", s.vertices}, {"hanging_nodes", s.hanging},
                       {"ok", s.check.ok()}, {"inverted", s.jacobians.inverted},
                       {"min_scaled_jacobian", s.jacobians.min_scaled_jacobian},
-                      {"mean_scaled_jacobian", s.jacobians.mean_scaled_jacobian}};
+                      {"mean_scaled_jacobian", s.jacobians.mean_scaled_jacobian},
+                      {"validity", validity_json(s.jacobians)}};
   nlohmann::json regions = nlohmann::json::array();
   for (const auto& r : s.regions) {
     nlohmann::json x = {{"region", r.region}, {"mesh", r.mesh}};
@@ -92,6 +93,10 @@ int cmd_compare(const std::vector<std::string>& argv) {
               sb.jacobians.min_scaled_jacobian);
   std::printf("%-28s %22.6f %22.6f\n", "mean scaled Jacobian", sa.jacobians.mean_scaled_jacobian,
               sb.jacobians.mean_scaled_jacobian);
+  std::printf("%-28s %22lld %22lld\n", "invalid inside (corners ok)", (long long)sa.jacobians.invalid_interior,
+              (long long)sb.jacobians.invalid_interior);
+  std::printf("%-28s %22.6f %22.6f\n", "min distortion (certified)", sa.jacobians.min_distortion,
+              sb.jacobians.min_distortion);
   const size_t regions = std::max(sa.regions.size(), sb.regions.size());
   auto row = [](const std::string& label, const char* fmt, double x, double y) {
     std::printf("%-28s ", label.c_str());

@@ -5,8 +5,9 @@
 #include <set>
 #include <string>
 
-#include "exact/predicates.h"
+#include "exact/hex_validity.h"
 #include "invariants/mesh_invariants.h"
+#include "quality/jacobian.h"
 
 namespace hexref {
 
@@ -21,40 +22,51 @@ bool ids_valid(const HexMesh& mesh, const Hex& h) {
     if (v >= mesh.vertices.size()) return false;
   return true;
 }
-}  // namespace
 
-std::vector<int8_t> nonpositive_corners(const HexMesh& mesh) {
-  std::vector<int8_t> bad_corner(mesh.hexes.size(), -1);
-  parallel_for(IndexRange(0, mesh.hexes.size(), 1024), [&](const IndexRange& b) {
-    for (size_t e = b.begin(); e != b.end(); ++e) {
-      const Hex& h = mesh.hexes[e];
-      if (!ids_valid(mesh, h)) { bad_corner[e] = 8; continue; }
-      for (int c = 0; c < 8; ++c) {
-        const auto& n = kCornerNeighbours[c];
-        if (exact::orient3d(mesh.vertices[h[c]], mesh.vertices[h[n[0]]], mesh.vertices[h[n[1]]],
-                            mesh.vertices[h[n[2]]]) != Sign::Positive) {
-          bad_corner[e] = static_cast<int8_t>(c);
-          break;
-        }
-      }
-    }
-  });
-  return bad_corner;
+std::string parameter_text(const std::array<double, 3>& t) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "(u, v, w) = (%.17g, %.17g, %.17g)", t[0], t[1], t[2]);
+  return buf;
 }
 
-InvariantReport jacobian_report(const HexMesh& mesh, const std::vector<int8_t>& bad_corner) {
-  InvariantReport r{"I-JAC", "every corner Jacobian determinant of every hex is positive (exact orient3d)", 0, 0, {}};
+// Where and how the certificate failed, for a violation's detail.
+std::string certificate_text(const HexMesh& mesh, size_t e) {
+  const exact::HexCertificate c = exact::certify_hex(hex_points(mesh, e));
+  char det[64];
+  std::snprintf(det, sizeof det, "%.17g", c.witness_det);
+  const std::string hex = "hex " + std::to_string(e) + ": ";
+  switch (c.validity) {
+    case exact::HexValidity::InvalidCorner:
+      return hex + "det J = " + det + " <= 0 at corner " + std::to_string(c.corner) + " " +
+             point_text(mesh.vertices[mesh.hexes[e][c.corner]]) + " (invalid-corner)";
+    case exact::HexValidity::InvalidInterior:
+      return hex + "every corner positive, det J = " + det + " <= 0 inside at " + parameter_text(c.witness) +
+             " (invalid-interior)";
+    case exact::HexValidity::Degenerate:
+      return hex + "det J not separated from 0 at the subdivision bound (degenerate)";
+    case exact::HexValidity::Valid: break;
+  }
+  return hex + "valid";
+}
+
+}  // namespace
+
+InvariantReport jacobian_report(const HexMesh& mesh, const HexCertificates& certificates) {
+  InvariantReport r{"I-JAC",
+                    "det J > 0 on the whole of every hex (exact Bernstein certificate, exact/hex_validity.h)", 0, 0, {}};
   r.checked = static_cast<int64_t>(mesh.hexes.size());
-  for (size_t e = 0; e < bad_corner.size(); ++e)
-    if (bad_corner[e] >= 0)
-      r.add_violation(static_cast<int64_t>(e), bad_corner[e] == 8 ? "hex " + std::to_string(e) + ": vertex id out of range"
-                                               : "hex " + std::to_string(e) + " corner " + std::to_string(bad_corner[e]) +
-                                                     " at " + point_text(mesh.vertices[mesh.hexes[e][bad_corner[e]]]) +
-                                                     ": determinant <= 0");
+  for (size_t e = 0; e < certificates.validity.size(); ++e) {
+    if (certificates.valid(e)) continue;
+    const bool described = r.examples.size() < InvariantReport::kMaxExamples;
+    if (certificates.validity[e] == kMissingVertex)
+      r.add_violation(static_cast<int64_t>(e), "hex " + std::to_string(e) + ": vertex id out of range");
+    else
+      r.add_violation(static_cast<int64_t>(e), described ? certificate_text(mesh, e) : std::string());
+  }
   return r;
 }
 
-InvariantReport check_jacobians(const HexMesh& mesh) { return jacobian_report(mesh, nonpositive_corners(mesh)); }
+InvariantReport check_jacobians(const HexMesh& mesh) { return jacobian_report(mesh, certify_hexes(mesh)); }
 
 InvariantReport check_hex_vertices(const HexMesh& mesh) {
   InvariantReport r{"I-HEX8", "every hex has 8 distinct, valid vertex ids", 0, 0, {}};

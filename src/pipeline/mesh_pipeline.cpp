@@ -392,8 +392,8 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
   say("invariants");
   const HexMesh& m = result.mesh;
   result.invariants.push_back(check_hex_vertices(m));
-  const std::vector<int8_t> bad_corner = nonpositive_corners(m);  // exact, once; reused by the quality summary
-  result.invariants.push_back(jacobian_report(m, bad_corner));
+  const HexCertificates certificates = certify_hexes(m);  // exact, once; reused by the quality summary
+  result.invariants.push_back(jacobian_report(m, certificates));
   result.invariants.push_back(check_regions(m, surfaces.objects()));
   result.invariants.push_back(check_volume(m, input.domain, 1e-9));
   result.invariants.push_back(check_hanging_nodes(m, 1e-12));
@@ -406,7 +406,7 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
   clock.lap("invariants");
 
   say("measurements");
-  const JacobianSummary q = summarize_jacobians(m, bad_corner);
+  const JacobianSummary q = summarize_jacobians(m, certificates);
   result.quality = q;
   result.inverted = q.inverted;
   result.min_scaled_jacobian = q.min_scaled_jacobian;

@@ -137,18 +137,37 @@ double minimum_scaled_jacobian(const HexMesh& mesh) {
 
 namespace {
 
-// positive(e, x) decides whether hex e has all corners positive; evaluated in parallel with the metrics.
-template <class Positive>
-JacobianSummary summarize(const HexMesh& mesh, Positive positive_of) {
+bool ids_valid(const HexMesh& mesh, const Hex& h) {
+  for (uint32_t v : h)
+    if (v >= mesh.vertices.size()) return false;
+  return true;
+}
+
+}  // namespace
+
+HexCertificates certify_hexes(const HexMesh& mesh) {
+  const size_t n = mesh.hexes.size();
+  HexCertificates c{std::vector<int8_t>(n), std::vector<double>(n, 0)};
+  parallel_for(IndexRange(0, n, 1024), [&](const IndexRange& r) {
+    for (size_t e = r.begin(); e != r.end(); ++e) {
+      if (!ids_valid(mesh, mesh.hexes[e])) { c.validity[e] = kMissingVertex; continue; }
+      const exact::HexCertificate cert = exact::certify_hex(hex_points(mesh, e));
+      c.validity[e] = static_cast<int8_t>(cert.validity);
+      c.distortion[e] = cert.distortion;
+    }
+  });
+  return c;
+}
+
+JacobianSummary summarize_jacobians(const HexMesh& mesh, const HexCertificates& certificates) {
   const size_t n = mesh.hexes.size();
   std::vector<double> sj(n), cond(n), ratio(n);
-  std::vector<char> positive(n);
   parallel_for(size_t(0), n, [&](size_t e) {
+    if (certificates.validity[e] == kMissingVertex) { sj[e] = -1, cond[e] = ratio[e] = INFINITY; return; }
     const HexPoints x = hex_points(mesh, e);
     sj[e] = scaled_jacobian(x);
     cond[e] = condition_number(x);
     ratio[e] = edge_ratio(x);
-    positive[e] = positive_of(e, x);
   });
   JacobianSummary s;
   double sum = 0;  // summed in index order: deterministic for any thread count
@@ -156,23 +175,22 @@ JacobianSummary summarize(const HexMesh& mesh, Positive positive_of) {
     s.min_scaled_jacobian = std::min(s.min_scaled_jacobian, sj[e]);
     s.max_condition = std::max(s.max_condition, cond[e]);
     s.max_edge_ratio = std::max(s.max_edge_ratio, ratio[e]);
+    s.min_distortion = std::min(s.min_distortion, certificates.distortion[e]);
     sum += sj[e];
-    if (!positive[e]) ++s.inverted;
+    switch (certificates.validity[e]) {
+      case static_cast<int8_t>(exact::HexValidity::Valid): ++s.valid; break;
+      case static_cast<int8_t>(exact::HexValidity::InvalidCorner): ++s.invalid_corner; break;
+      case static_cast<int8_t>(exact::HexValidity::InvalidInterior): ++s.invalid_interior; break;
+      default: ++s.degenerate; break;  // degenerate, or a missing vertex
+    }
     if (sj[e] < 0) ++s.below_zero;
     else ++s.histogram[std::min(9, static_cast<int>(sj[e] * 10))];
   }
+  s.inverted = static_cast<int64_t>(n) - s.valid;
   if (n) s.mean_scaled_jacobian = sum / n;
   return s;
 }
 
-}  // namespace
-
-JacobianSummary summarize_jacobians(const HexMesh& mesh) {
-  return summarize(mesh, [](size_t, const HexPoints& x) { return corners_positive_exact(x); });
-}
-
-JacobianSummary summarize_jacobians(const HexMesh& mesh, const std::vector<int8_t>& bad_corner) {
-  return summarize(mesh, [&](size_t e, const HexPoints&) { return !(bad_corner[e] >= 0 && bad_corner[e] < 8); });
-}
+JacobianSummary summarize_jacobians(const HexMesh& mesh) { return summarize_jacobians(mesh, certify_hexes(mesh)); }
 
 }  // namespace hexref

@@ -13,7 +13,8 @@
 // the wrong sign): a zero-length edge or axis gives scaled Jacobian -1, condition and edge ratio +infinity; a
 // non-positive determinant gives condition +infinity.
 //
-// Arithmetic: floating point (measurements). Inversion counts (`inverted`) use exact orient3d on the doubles.
+// Arithmetic: floating point (measurements). Validity and inversion counts (`inverted`) use the exact certificate
+// of exact/hex_validity.h (det J > 0 on the whole element, not only at the corners).
 // Complexity: O(1) per hex; summarize_jacobians O(hexes), parallel, deterministic (reduction in index order).
 #pragma once
 #include <array>
@@ -21,6 +22,7 @@
 #include <vector>
 
 #include "core/hex_mesh.h"
+#include "exact/hex_validity.h"
 
 namespace hexref {
 
@@ -34,8 +36,20 @@ std::array<double, 9> jacobian_determinants(const HexPoints& x);
 double scaled_jacobian(const HexPoints& x);
 double condition_number(const HexPoints& x);
 double edge_ratio(const HexPoints& x);
-// True when every corner determinant is > 0, decided exactly (orient3d).
+// True when every corner determinant is > 0, decided exactly (orient3d). Necessary, not sufficient, for a valid
+// hex: validity is exact::hex_certified_valid.
 bool corners_positive_exact(const HexPoints& x);
+
+// Per hex of a mesh: the certificate's verdict (exact::HexValidity, or kMissingVertex when the hex names a vertex
+// that does not exist) and its distortion bound (min det J / max det J, certified from below). Parallel, written
+// by index: identical for every thread count.
+inline constexpr int8_t kMissingVertex = 8;
+struct HexCertificates {
+  std::vector<int8_t> validity;
+  std::vector<double> distortion;
+  bool valid(size_t hex) const { return validity[hex] == static_cast<int8_t>(exact::HexValidity::Valid); }
+};
+HexCertificates certify_hexes(const HexMesh& mesh);
 
 double scaled_jacobian(const HexMesh& mesh, size_t hex);
 // The smallest scaled Jacobian of the mesh (1 when it has no hex); in parallel, the same for every thread count.
@@ -43,7 +57,9 @@ double minimum_scaled_jacobian(const HexMesh& mesh);
 double condition_number(const HexMesh& mesh, size_t hex);
 
 struct JacobianSummary {
-  int64_t inverted = 0;  // hexes with a corner determinant <= 0 (exact)
+  int64_t inverted = 0;  // hexes not certified valid: invalid at a corner or inside, or degenerate
+  int64_t valid = 0, invalid_corner = 0, invalid_interior = 0, degenerate = 0;
+  double min_distortion = 1;  // the smallest certified lower bound of min det J / max det J (<= 0 if not valid)
   double min_scaled_jacobian = 1;
   double mean_scaled_jacobian = 0;
   double max_condition = 1;
@@ -55,8 +71,7 @@ struct JacobianSummary {
 };
 // Scaled Jacobians in parallel, written by index, then summed in hex order: identical for every thread count.
 JacobianSummary summarize_jacobians(const HexMesh& mesh);
-// The same, counting as inverted the hexes with bad_corner[e] in [0, 8): the exact per-hex result of I-JAC
-// (nonpositive_corners, invariants/mesh_invariants.h), so the exact orient3d runs once per corner.
-JacobianSummary summarize_jacobians(const HexMesh& mesh, const std::vector<int8_t>& bad_corner);
+// The same from certificates already made (I-JAC's, invariants/mesh_invariants.h), so each hex is certified once.
+JacobianSummary summarize_jacobians(const HexMesh& mesh, const HexCertificates& certificates);
 
 }  // namespace hexref

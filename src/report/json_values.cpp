@@ -55,6 +55,14 @@ nlohmann::json objects_json(const LoadedInput& input, const std::vector<std::str
   return {{"read", read_notes}, {"objects", objects}, {"checks_passed", input.validation.checks_passed}};
 }
 
+nlohmann::json validity_json(const JacobianSummary& q) {
+  return {{"valid", q.valid},
+          {"invalid_corner", q.invalid_corner},
+          {"invalid_interior", q.invalid_interior},
+          {"degenerate", q.degenerate},
+          {"min_distortion", q.min_distortion}};
+}
+
 nlohmann::json invariant_json(const InvariantReport& r) {
   nlohmann::json examples = nlohmann::json::array();
   for (const auto& e : r.examples) examples.push_back({{"element", e.element}, {"detail", e.detail}});
@@ -116,6 +124,7 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
                            {"mc33_cases", s.cases}};
   if (result.thin_parts.diagnosed) report["thin_parts"] = thin_parts_json(result.thin_parts, s.thin_part_snaps);
   report["quality"] = {{"inverted", result.inverted},
+                       {"validity", validity_json(result.quality)},
                        {"min_scaled_jacobian", result.min_scaled_jacobian},
                        {"mean_scaled_jacobian", result.mean_scaled_jacobian},
                        {"max_condition", std::isfinite(result.max_condition) ? nlohmann::json(result.max_condition)

@@ -281,9 +281,9 @@ VoronoiScaffold build_voronoi_scaffold(const std::vector<SurfaceObject>& objects
       const InvariantReport rounded = check_jacobians(rounded_mesh);
       if (rounded.ok()) break;
       std::vector<bool> inverted(out.sites.size(), false);  // the cells owning an inverted hex
-      const std::vector<int8_t> bad = nonpositive_corners(rounded_mesh);
-      for (size_t h = 0; h < bad.size(); ++h)
-        if (bad[h] >= 0) inverted[out.scaffold.cell[h]] = true;
+      const HexCertificates certificates = certify_hexes(rounded_mesh);
+      for (size_t h = 0; h < certificates.validity.size(); ++h)
+        if (!certificates.valid(h)) inverted[out.scaffold.cell[h]] = true;
       if (rounding_perturbations == options.max_perturbations)
         throw Error(ErrorKind::ScaffoldFailed, "radial scaffold (S20): " + std::to_string(rounded.violations) +
                                                    " hex corners invert when rounded to doubles after " +
