@@ -5,6 +5,7 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "core/error.h"
+#include "input/domain.h"
 #include "invariants/check_mesh.h"
 #include "io/hex_mesh_io.h"
 #include "quality/jacobian.h"
@@ -17,6 +18,9 @@ const std::vector<OptionSpec> kCheckOptions = {
     {"--surface", true, "an input surface the mesh must conform to (repeat for several files)", true},
     {"--tolerance", true, "distance tolerance in model units (default: the longest interface edge)"},
     {"--surface-tolerance", true, "bound on the distance from the surfaces to the interfaces (default: twice --tolerance)"},
+    {"--domain", true, "x0,y0,z0,x1,y1,z1: the domain box the mesh must fill (default: its bounding box, when claimed)"},
+    {"--allow-cavities", false, "interior voids of a box domain (I-CAVITY) are a warning, not a failure"},
+    {"--strict", false, "warnings (I-UNREF; I-CAVITY with --allow-cavities) are failures"},
     {"--json", false, "print the result as JSON"},
     {"--help", false, "this help"},
 };
@@ -25,8 +29,10 @@ const std::vector<OptionSpec> kCheckOptions = {
 int cmd_check(const std::vector<std::string>& argv) {
   const Args args(argv, kCheckOptions);
   if (args.has("--help")) {
-    std::fputs(help_text("hexref check MESH [--surface FILE...] [--tolerance T] [--surface-tolerance T2] [--json]\n"
-                         "exit 0: every invariant holds; 1: some do not (listed); 2: unreadable input or bad usage",
+    std::fputs(help_text("hexref check MESH [--surface FILE...] [--tolerance T] [--surface-tolerance T2] [--domain BOX]\n"
+                         "       [--allow-cavities] [--strict] [--json]\n"
+                         "exit 0: no invariant fails (warnings are listed); 1: some fail (listed); 2: unreadable input or\n"
+                         "bad usage",
                          kCheckOptions)
                    .c_str(),
                stdout);
@@ -40,6 +46,9 @@ int cmd_check(const std::vector<std::string>& argv) {
   options.surface_tolerance = args.number("--surface-tolerance", 0);
   if (args.has("--surface-tolerance") && !(options.surface_tolerance > 0))
     throw Error(ErrorKind::BadOption, "--surface-tolerance must be positive");
+  if (args.has("--domain")) options.domain = parse_domain(*args.value("--domain"));
+  options.allow_cavities = args.has("--allow-cavities");
+  options.strict = args.has("--strict");
   SurfaceExpectation expectation;
   const bool with_surfaces = args.has("--surface");
   if (with_surfaces) {
@@ -57,22 +66,33 @@ int cmd_check(const std::vector<std::string>& argv) {
     j["mesh"] = {{"file", args.positional()[0]}, {"vertices", mesh.vertices.size()}, {"hexes", mesh.hexes.size()},
                  {"hanging_nodes", mesh.hanging.size()}};
     j["ok"] = result.ok();
+    j["strict"] = result.strict;
+    j["warnings"] = result.warnings();
+    j["domain"] = {{"box", {{result.domain.lo.x, result.domain.lo.y, result.domain.lo.z},
+                            {result.domain.hi.x, result.domain.hi.y, result.domain.hi.z}}},
+                   {"checked_as_box", result.box_domain}};
     const JacobianSummary q = summarize_jacobians(mesh);  // for benchmarks comparing meshers (tools/bench)
     j["quality"] = {{"min_scaled_jacobian", q.min_scaled_jacobian}, {"mean_scaled_jacobian", q.mean_scaled_jacobian},
-                    {"inverted", q.inverted}};
+                    {"inverted", q.inverted}, {"validity", validity_json(q)}};
     if (with_surfaces)
       j["distances"] = {{"tolerance", result.tolerance}, {"surface_tolerance", result.surface_tolerance},
                         {"max_distance_mesh_to_surface", result.max_distance_mesh_to_surface},
                         {"max_distance_surface_to_mesh", result.max_distance_surface_to_mesh}};
     nlohmann::json inv = nlohmann::json::array();
-    for (const auto& r : result.invariants) inv.push_back(invariant_json(r));
+    for (const auto& r : result.invariants) {
+      nlohmann::json one = invariant_json(r);
+      one["severity"] = severity_name(r.severity);
+      one["fails"] = r.fails(result.strict);
+      inv.push_back(one);
+    }
     j["invariants"] = inv;
     std::printf("%s\n", j.dump(2).c_str());
   } else {
     std::printf("%s: %zu hexes, %zu vertices, %zu hanging nodes\n", args.positional()[0].c_str(), mesh.hexes.size(),
                 mesh.vertices.size(), mesh.hanging.size());
     for (const auto& r : result.invariants) {
-      std::printf("%-8s %-6s %lld checked, %lld violations: %s\n", r.id.c_str(), r.ok() ? "ok" : "FAILED",
+      const char* status = r.ok() ? "ok" : r.fails(result.strict) ? "FAILED" : "WARN";
+      std::printf("%-8s %-6s %lld checked, %lld violations: %s\n", r.id.c_str(), status,
                   (long long)r.checked, (long long)r.violations, r.description.c_str());
       for (const auto& e : r.examples) std::printf("           %s\n", e.detail.c_str());
     }
@@ -80,7 +100,11 @@ int cmd_check(const std::vector<std::string>& argv) {
       std::printf("distances: mesh to surface %.6g (tolerance %.6g), surface to mesh %.6g (surface tolerance %.6g)\n",
                   result.max_distance_mesh_to_surface, result.tolerance, result.max_distance_surface_to_mesh,
                   result.surface_tolerance);
-    std::printf("%s\n", result.ok() ? "all invariants hold" : "some invariants do not hold");
+    const int64_t warnings = result.warnings();
+    if (!result.ok()) std::printf("some invariants do not hold\n");
+    else if (warnings == 0) std::printf("all invariants hold\n");
+    else std::printf("no invariant fails; %lld warning%s (WARN above; --strict makes warnings failures)\n",
+                     (long long)warnings, warnings == 1 ? "" : "s");
   }
   return result.ok() ? 0 : 1;
 }

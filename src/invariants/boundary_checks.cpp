@@ -1,9 +1,11 @@
-// Checks for meshes whose domain is not a box (`hexref check` on other meshers' output, e.g. a sphere).
+// Checks for meshes whose domain is not a box (`hexref check` on other meshers' output, e.g. a sphere), and
+// the enclosed volume of a box mesh with cavities.
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <string>
 
+#include "invariants/face_coverage.h"
+#include "invariants/face_table.h"
 #include "invariants/mesh_invariants.h"
 #include "quality/hex_volume.h"
 
@@ -11,51 +13,46 @@ namespace hexref {
 
 namespace {
 
-// The faces used by exactly one hex, in that hex's outward orientation.
-std::vector<std::array<uint32_t, 4>> single_faces(const HexMesh& mesh, std::map<std::array<uint32_t, 4>, int>& count) {
-  std::map<std::array<uint32_t, 4>, std::array<uint32_t, 4>> cyclic;
-  for (const Hex& h : mesh.hexes)
-    for (int f = 0; f < 6; ++f) {
-      std::array<uint32_t, 4> c, k;
-      for (int i = 0; i < 4; ++i) c[i] = h[kHexFaces[f][i]];
-      k = c;
-      std::sort(k.begin(), k.end());
-      if (count[k]++ == 0) cyclic[k] = c;
-    }
+// The boundary faces (used by one hex, outside hanging-node covers), each in its hex's outward orientation.
+std::vector<std::array<uint32_t, 4>> boundary_faces(const HexMesh& mesh, const FaceTable& faces) {
   std::vector<std::array<uint32_t, 4>> out;
-  for (const auto& [k, n] : count)
-    if (n == 1) out.push_back(cyclic[k]);
+  for (uint32_t entry : open_faces(mesh, faces)) out.push_back(FaceTable::cyclic(mesh, faces.entries()[entry]));
   return out;
 }
 
 }  // namespace
 
-InvariantReport check_closed_boundary(const HexMesh& mesh) {
-  InvariantReport r{"I-CONF", "every face is shared by at most two hexes and the faces used once form a closed, consistently oriented quad surface", 0, 0, {}};
-  std::map<std::array<uint32_t, 4>, int> count;
-  const auto boundary = single_faces(mesh, count);
-  for (const auto& [k, n] : count) {
+InvariantReport check_closed_boundary(const HexMesh& mesh) { return check_closed_boundary(mesh, FaceTable(mesh)); }
+
+InvariantReport check_closed_boundary(const HexMesh& mesh, const FaceTable& faces) {
+  InvariantReport r{"I-CONF", "every face is shared by at most two hexes, on opposite sides, and the faces used once form a closed, consistently oriented quad surface", 0, 0, {}};
+  faces.for_each_group([&](const FaceTable::Group& g) {
     ++r.checked;
-    if (n > 2)
-      r.add_violation(-1, "face (" + std::to_string(k[0]) + " " + std::to_string(k[1]) + " " + std::to_string(k[2]) + " " +
-                              std::to_string(k[3]) + ") is used by " + std::to_string(n) + " hexes");
-  }
+    if (g.size() < 2) return;
+    if (std::string problem = faces.shared_face_problem(mesh, g); !problem.empty())
+      r.add_violation(static_cast<int64_t>(faces.entries()[g.begin].hex()), problem);
+  });
   // Closed and oriented: every directed boundary edge appears once, and its reverse once.
-  std::map<std::pair<uint32_t, uint32_t>, int> directed;
-  for (const auto& q : boundary)
-    for (int i = 0; i < 4; ++i) ++directed[{q[i], q[(i + 1) % 4]}];
-  for (const auto& [e, n] : directed) {
-    auto back = directed.find({e.second, e.first});
-    if (n != 1 || back == directed.end() || back->second != 1)
+  std::vector<std::pair<uint32_t, uint32_t>> directed;
+  for (const auto& q : boundary_faces(mesh, faces))
+    for (int i = 0; i < 4; ++i) directed.push_back({q[i], q[(i + 1) % 4]});
+  std::sort(directed.begin(), directed.end());
+  auto count = [&](std::pair<uint32_t, uint32_t> e) {
+    const auto range = std::equal_range(directed.begin(), directed.end(), e);
+    return range.second - range.first;
+  };
+  for (size_t i = 0; i < directed.size(); ++i) {
+    if (i > 0 && directed[i] == directed[i - 1]) continue;
+    const auto e = directed[i];
+    if (count(e) != 1 || count({e.second, e.first}) != 1)
       r.add_violation(-1, "boundary edge (" + std::to_string(e.first) + ", " + std::to_string(e.second) +
                               ") is not shared by exactly two oppositely oriented boundary faces");
   }
   return r;
 }
 
-double enclosed_volume(const HexMesh& mesh) {
-  std::map<std::array<uint32_t, 4>, int> count;
-  const auto boundary = single_faces(mesh, count);
+double enclosed_volume(const HexMesh& mesh, const FaceTable& faces) {
+  const auto boundary = boundary_faces(mesh, faces);
   // (1/3) of the flux of x through the bilinear boundary faces: exact with 2x2 Gauss points (degree <= 2).
   static const double g[2] = {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)};
   double v = 0;
@@ -72,29 +69,21 @@ double enclosed_volume(const HexMesh& mesh) {
 }
 
 InvariantReport check_volume_enclosed(const HexMesh& mesh, double relative_tolerance) {
+  return check_volume_enclosed(mesh, FaceTable(mesh), relative_tolerance);
+}
+
+InvariantReport check_volume_enclosed(const HexMesh& mesh, const FaceTable& faces, double relative_tolerance) {
   InvariantReport r{"I-VOL", "hex volumes sum to the volume enclosed by the mesh's boundary", 0, 0, {}};
   double sum = 0;
   for (const Hex& h : mesh.hexes) sum += hex_volume(mesh.vertices, h);
   r.checked = static_cast<int64_t>(mesh.hexes.size());
-  const double expected = enclosed_volume(mesh);
+  const double expected = enclosed_volume(mesh, faces);
   if (!(std::abs(sum - expected) <= relative_tolerance * std::abs(expected))) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "sum %.17g, enclosed %.17g", sum, expected);
     r.add_violation(-1, buf);
   }
   return r;
-}
-
-bool boundary_on_box(const HexMesh& mesh, const Box3& box) {
-  std::map<std::array<uint32_t, 4>, int> count;
-  for (const auto& q : single_faces(mesh, count)) {
-    bool on = false;
-    for (int axis = 0; axis < 3 && !on; ++axis)
-      for (double plane : {box.lo[axis], box.hi[axis]})
-        on |= std::all_of(q.begin(), q.end(), [&](uint32_t v) { return mesh.vertices[v][axis] == plane; });
-    if (!on) return false;
-  }
-  return true;
 }
 
 }  // namespace hexref

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "invariants/face_coverage.h"
+#include "invariants/face_table.h"
 #include "invariants/mesh_invariants.h"
 #include "octree/surface_index.h"
 #include "octree/triangle_octree.h"
@@ -14,13 +15,24 @@ namespace hexref {
 
 namespace {
 
-Box3 bounds_of(const std::vector<Vec3>& v) {
-  Box3 b{v.empty() ? Vec3{} : v.front(), v.empty() ? Vec3{} : v.front()};
-  for (const Vec3& p : v)
+// The bounding box of the vertices the hexes use (an unreferenced vertex, I-UNREF, does not move the domain).
+Box3 bounds_of(const HexMesh& mesh) {
+  std::vector<char> used(mesh.vertices.size(), mesh.hexes.empty());
+  for (const Hex& h : mesh.hexes)
+    for (uint32_t v : h)
+      if (v < used.size()) used[v] = 1;
+  Box3 b{Vec3{}, Vec3{}};
+  bool first = true;
+  for (size_t v = 0; v < used.size(); ++v) {
+    if (!used[v]) continue;
+    const Vec3& p = mesh.vertices[v];
+    if (first) b = {p, p};
+    first = false;
     for (int i = 0; i < 3; ++i) {
       b.lo[i] = std::min(b.lo[i], p[i]);
       b.hi[i] = std::max(b.hi[i], p[i]);
     }
+  }
   return b;
 }
 
@@ -75,26 +87,45 @@ InvariantReport check_region_sides(const HexMesh& mesh, const SurfaceIndex& inde
   return r;
 }
 
+// I-CONF, I-CAVITY and I-VOL on one face table (freed before the surface checks). The domain is a box (given,
+// hexref's own meshes with hanging nodes, or a boundary covering or lying in the box) or any other closed domain
+// (other meshers' output). Returns whether the mesh was checked as a mesh of the box.
+bool check_domain(const HexMesh& mesh, const CheckMeshOptions& options, CheckMeshResult& result) {
+  auto& inv = result.invariants;
+  const FaceTable faces(mesh);
+  const BoxBoundary boundary = box_boundary(mesh, faces, result.domain);
+  const bool box_domain = options.domain || !mesh.hanging.empty() || boundary.covered || boundary.off_box.empty();
+  if (!box_domain) {
+    inv.push_back(check_closed_boundary(mesh, faces));
+    inv.push_back(check_volume_enclosed(mesh, faces, 1e-9));
+    return false;
+  }
+  const bool cavities = boundary.covered && !boundary.off_box.empty();
+  inv.push_back(check_conformity(mesh, faces, result.domain, cavities ? OffBoxFaces::AreCavities : OffBoxFaces::Fail));
+  if (cavities) {
+    inv.push_back(check_cavities(mesh, boundary));
+    if (options.allow_cavities) inv.back().severity = Severity::Warning;
+  }
+  // With cavities the hexes fill the box less the voids: the volume the whole boundary encloses.
+  inv.push_back(cavities ? check_volume_enclosed(mesh, faces, 1e-9) : check_volume(mesh, result.domain, 1e-9));
+  return true;
+}
+
 }  // namespace
 
 CheckMeshResult check_mesh(const HexMesh& mesh, const SurfaceExpectation* surfaces, const CheckMeshOptions& options) {
   CheckMeshResult result;
-  result.bounds = bounds_of(mesh.vertices);
+  result.bounds = bounds_of(mesh);
+  result.domain = options.domain.value_or(result.bounds);
+  result.strict = options.strict;
   auto& inv = result.invariants;
   inv.push_back(check_hex_vertices(mesh));
   if (!inv.back().ok()) return result;  // ids out of range: nothing else can be evaluated safely
   inv.push_back(check_jacobians(mesh));
   inv.push_back(check_duplicate_vertices(mesh));
   inv.push_back(check_unreferenced_vertices(mesh));
-  // A box domain (hexref's own meshes, with hanging nodes) or any other closed domain (other meshers' output).
-  const bool box_domain = !mesh.hanging.empty() || boundary_on_box(mesh, result.bounds);
-  if (box_domain) {
-    inv.push_back(check_conformity(mesh, result.bounds));
-    inv.push_back(check_volume(mesh, result.bounds, 1e-9));
-  } else {
-    inv.push_back(check_closed_boundary(mesh));
-    inv.push_back(check_volume_enclosed(mesh, 1e-9));
-  }
+  inv.back().severity = Severity::Warning;  // many published meshes carry them; solvers ignore them
+  const bool box_domain = result.box_domain = check_domain(mesh, options, result);
   if (!mesh.hanging.empty()) inv.push_back(check_hanging_nodes(mesh, 1e-9));
   if (!surfaces) return result;
 
@@ -109,6 +140,10 @@ CheckMeshResult check_mesh(const HexMesh& mesh, const SurfaceExpectation* surfac
         result.tolerance = std::max(result.tolerance, norm(mesh.vertices[q[i]] - mesh.vertices[q[(i + 1) % 4]]));
   result.surface_tolerance = options.surface_tolerance > 0 ? options.surface_tolerance : 2 * result.tolerance;
   Box3 domain = result.bounds;
+  for (int i = 0; i < 3; ++i) {
+    domain.lo[i] = std::min(domain.lo[i], result.domain.lo[i]);
+    domain.hi[i] = std::max(domain.hi[i], result.domain.hi[i]);
+  }
   for (const auto& o : surfaces->objects)
     for (const Vec3& p : o.mesh.vertices)
       for (int i = 0; i < 3; ++i) {

@@ -77,6 +77,37 @@ bool cover_two(const Constraints& c, const FaceTable& faces, const std::array<ui
 
 }  // namespace
 
+HangingEdges::HangingEdges(const HexMesh& mesh) { midpoint_ = Constraints(mesh).edge_node; }
+
+void HangingEdges::split(uint32_t a, uint32_t b, std::vector<std::pair<uint32_t, uint32_t>>& out) const {
+  // Iterative, with a bound: a cyclic set of declarations (bad input) must not recurse without end.
+  std::vector<std::pair<uint32_t, uint32_t>> todo = {{a, b}};
+  for (int steps = 0; !todo.empty(); ++steps) {
+    const auto [u, v] = todo.back();
+    todo.pop_back();
+    uint32_t m;
+    if (steps < 64 && Constraints::lookup(midpoint_, Constraints::edge_key(u, v), m) && m != u && m != v) {
+      todo.push_back({u, m});
+      todo.push_back({m, v});
+    } else {
+      out.push_back(Constraints::edge_key(u, v));
+    }
+  }
+}
+
+std::vector<uint32_t> open_faces(const HexMesh& mesh, const FaceTable& faces) {
+  std::vector<char> in_cover(faces.entries().size(), 0);
+  for (const FaceCover& c : covered_faces(mesh, faces)) {
+    in_cover[c.coarse] = 1;
+    for (int i = 0; i < c.count; ++i) in_cover[c.fine[i]] = 1;
+  }
+  std::vector<uint32_t> out;
+  faces.for_each_group([&](const FaceTable::Group& g) {
+    if (g.size() == 1 && !in_cover[g.begin]) out.push_back(g.begin);
+  });
+  return out;
+}
+
 std::vector<FaceCover> covered_faces(const HexMesh& mesh, const FaceTable& faces) {
   std::vector<FaceCover> covers;
   if (mesh.hanging.empty()) return covers;

@@ -10,6 +10,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "core/hex_mesh.h"
@@ -25,5 +26,20 @@ struct FaceCover {
 
 // In ascending order of the coarse face's key (the table's group order).
 std::vector<FaceCover> covered_faces(const HexMesh& mesh, const FaceTable& faces);
+
+// The mesh's boundary: the faces used by one hex and not in a cover (neither coarse nor finer), as entry
+// indices in the table's group order.
+std::vector<uint32_t> open_faces(const HexMesh& mesh, const FaceTable& faces);
+
+// The edge a-b cut at its declared hanging midpoints, recursively (a coarse edge beside finer faces): appends
+// the pieces to `out` as (min id, max id) pairs. Without hanging nodes, the edge itself.
+class HangingEdges {
+ public:
+  explicit HangingEdges(const HexMesh& mesh);
+  void split(uint32_t a, uint32_t b, std::vector<std::pair<uint32_t, uint32_t>>& out) const;
+
+ private:
+  std::vector<std::pair<std::pair<uint32_t, uint32_t>, uint32_t>> midpoint_;  // sorted by edge
+};
 
 }  // namespace hexref

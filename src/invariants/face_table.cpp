@@ -118,4 +118,37 @@ std::array<uint32_t, 4> FaceTable::cyclic(const HexMesh& mesh, const Entry& e) {
   return {h[kHexFaces[f][0]], h[kHexFaces[f][1]], h[kHexFaces[f][2]], h[kHexFaces[f][3]]};
 }
 
+FaceTable::Pairing FaceTable::pairing(const HexMesh& mesh, const Entry& a, const Entry& b) {
+  const auto p = cyclic(mesh, a), q = cyclic(mesh, b);
+  int j = 0;
+  while (j < 4 && q[j] != p[0]) ++j;
+  if (j == 4) return Pairing::Crossed;
+  auto at = [&](int i) { return q[(j + i) % 4]; };
+  if (at(1) == p[1] && at(2) == p[2] && at(3) == p[3]) return Pairing::Same;
+  if (at(1) == p[3] && at(2) == p[2] && at(3) == p[1]) return Pairing::Opposite;
+  return Pairing::Crossed;
+}
+
+std::string FaceTable::shared_face_problem(const HexMesh& mesh, const Group& g) const {
+  const Entry& first = entries_[g.begin];
+  const auto ids = [](const std::array<uint32_t, 4>& c) {
+    return "(" + std::to_string(c[0]) + " " + std::to_string(c[1]) + " " + std::to_string(c[2]) + " " +
+           std::to_string(c[3]) + ")";
+  };
+  const std::string face = "face " + ids(cyclic(mesh, first));
+  if (g.size() == 2) {
+    const Entry& second = entries_[g.begin + 1];
+    const std::string hexes = " is used by hexes " + std::to_string(first.hex()) + " and " + std::to_string(second.hex());
+    switch (pairing(mesh, first, second)) {
+      case Pairing::Opposite: return {};
+      case Pairing::Same: return face + hexes + " in the same cyclic order: a fold (both hexes lie on one side of it)";
+      case Pairing::Crossed: return face + hexes + " with different edges (hex " + std::to_string(second.hex()) +
+                                    " has " + ids(cyclic(mesh, second)) + ")";
+    }
+  }
+  std::string out = face + " is used by " + std::to_string(g.size()) + " hexes:";
+  for (uint32_t i = g.begin; i < g.end && i < g.begin + 8; ++i) out += " " + std::to_string(entries_[i].hex());
+  return g.size() > 8 ? out + " ..." : out;
+}
+
 }  // namespace hexref

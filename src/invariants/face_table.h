@@ -10,6 +10,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/hex_mesh.h"
@@ -62,6 +63,14 @@ class FaceTable {
   Group find(const Key& key) const;
   // The face's vertex ids in kHexFaces order (cyclic, seen from outside its hex).
   static std::array<uint32_t, 4> cyclic(const HexMesh& mesh, const Entry& e);
+  // How two hexes use one face (same 4 ids): a conforming interior face is used in opposite cyclic orders
+  // (the hexes on opposite sides); the same order puts both hexes on one side (they overlap: a fold); Crossed:
+  // the two quads on these 4 ids have different edges.
+  enum class Pairing { Opposite, Same, Crossed };
+  static Pairing pairing(const HexMesh& mesh, const Entry& a, const Entry& b);
+  // I-CONF's finding for a group of two or more entries: empty when exactly two hexes use the face in opposite
+  // orders, else the hexes and the face's ids (in the first hex's cyclic order) and what is wrong.
+  std::string shared_face_problem(const HexMesh& mesh, const Group& g) const;
 
  private:
   static bool same_rest(const Entry& a, const Entry& b) {

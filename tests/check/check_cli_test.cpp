@@ -2,6 +2,8 @@
 // right invariant and exit code 1; unreadable input is exit 2.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -71,13 +73,96 @@ TEST(CheckCli, CatchesDuplicatedVertex) {
   expect_caught("duplicate", m, "I-DUP");
 }
 
-TEST(CheckCli, CatchesRemovedHex) {
-  HexMesh m = read_hex_mesh(fixture().mesh.string());
-  const size_t e = m.hexes.size() / 3;
+HexMesh without_hex(HexMesh m, size_t e) {
   m.hexes.erase(m.hexes.begin() + e);
   m.region.erase(m.region.begin() + e);
   m.level.erase(m.level.begin() + e);
-  expect_caught("removed", m, "I-CONF");
+  return m;
+}
+
+// A hex with a vertex on the domain box (the mesh's bounding box) or none.
+bool touches_box(const HexMesh& m, size_t e) {
+  Box3 b{m.vertices[0], m.vertices[0]};
+  for (const Vec3& p : m.vertices)
+    for (int i = 0; i < 3; ++i) b.lo[i] = std::min(b.lo[i], p[i]), b.hi[i] = std::max(b.hi[i], p[i]);
+  for (uint32_t v : m.hexes[e])
+    for (int i = 0; i < 3; ++i)
+      if (m.vertices[v][i] == b.lo[i] || m.vertices[v][i] == b.hi[i]) return true;
+  return false;
+}
+
+// An interior hex deleted leaves a void whose faces form a closed oriented surface: I-CAVITY names it (issue
+// 18), and --allow-cavities (a solid with a void, by the user's word) makes it a warning.
+TEST(CheckCli, CatchesRemovedInteriorHexAsACavity) {
+  const HexMesh m = read_hex_mesh(fixture().mesh.string());
+  size_t e = m.hexes.size() / 3;
+  while (touches_box(m, e)) ++e;
+  expect_caught("removed", without_hex(m, e), "I-CAVITY");
+  const auto path = (fixture().dir / "removed.vtu").string();
+  const auto allowed = run_hexref({"check", path, "--surface", fixture().surface.string(), "--allow-cavities"});
+  EXPECT_EQ(allowed.exit_code, 0) << allowed.output;
+  EXPECT_NE(allowed.output.find("I-CAVITY WARN   9 checked, 1 violations"), std::string::npos) << allowed.output;
+  EXPECT_NE(allowed.output.find("I-VOL    ok"), std::string::npos) << allowed.output;
+}
+
+// A hex deleted at the box leaves a notch: the box is not filled (I-CONF, hexref's meshes claim their box).
+TEST(CheckCli, CatchesRemovedHexAtTheBox) {
+  const HexMesh m = read_hex_mesh(fixture().mesh.string());
+  expect_caught("notched", without_hex(m, 0), "I-CONF");
+}
+
+// The issue's case: a uniform (no hanging nodes) region-tagged mesh with an interior hex deleted used to pass
+// every invariant with --surface (its boundary no longer lay on the box, so it was checked as a closed domain).
+TEST(CheckCli, CatchesACavityInAUniformMesh) {
+  const auto mesh = fixture().dir / "uniform.vtu";
+  const auto r = run_hexref({"mesh", fixture().surface.string(), "-o", mesh.string(), "--levels", "3", "--split",
+                             "uniform", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const HexMesh m = read_hex_mesh(mesh.string());
+  ASSERT_TRUE(m.hanging.empty());
+  size_t e = 0;
+  while (touches_box(m, e)) ++e;
+  expect_caught("uniform-cavity", without_hex(m, e), "I-CAVITY");
+}
+
+TEST(CheckCli, DomainOption) {
+  const std::string mesh = fixture().mesh.string();
+  const HexMesh m = read_hex_mesh(mesh);
+  Box3 b{m.vertices[0], m.vertices[0]};
+  for (const Vec3& p : m.vertices)
+    for (int i = 0; i < 3; ++i) b.lo[i] = std::min(b.lo[i], p[i]), b.hi[i] = std::max(b.hi[i], p[i]);
+  char box[256];
+  std::snprintf(box, sizeof box, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", b.lo.x, b.lo.y, b.lo.z, b.hi.x, b.hi.y, b.hi.z);
+  const auto same = run_hexref({"check", mesh, "--domain", box});
+  EXPECT_EQ(same.exit_code, 0) << same.output;
+  std::snprintf(box, sizeof box, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", b.lo.x, b.lo.y, b.lo.z, b.hi.x + 1, b.hi.y, b.hi.z);
+  const auto larger = run_hexref({"check", mesh, "--domain", box});
+  EXPECT_EQ(larger.exit_code, 1) << larger.output;
+  EXPECT_NE(larger.output.find("I-CONF   FAILED"), std::string::npos) << larger.output;
+  const auto bad = run_hexref({"check", mesh, "--domain", "0,0,0,1,1"});
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("bad domain"), std::string::npos) << bad.output;
+}
+
+// An unreferenced vertex is a warning (exit 0, said in the text and the JSON); --strict makes it a failure.
+TEST(CheckCli, UnreferencedVertexIsAWarningUnlessStrict) {
+  HexMesh m = read_hex_mesh(fixture().mesh.string());
+  m.vertices.push_back({0.1, 0.2, 0.3});
+  const auto path = fixture().dir / "unreferenced.vtu";
+  write_hex_mesh(path.string(), m);
+  const auto lenient = run_hexref({"check", path.string(), "--surface", fixture().surface.string()});
+  EXPECT_EQ(lenient.exit_code, 0) << lenient.output;
+  EXPECT_NE(lenient.output.find("I-UNREF  WARN"), std::string::npos) << lenient.output;
+  EXPECT_NE(lenient.output.find("1 warning"), std::string::npos) << lenient.output;
+  const auto json = run_hexref({"check", path.string(), "--json"});
+  const nlohmann::json j = nlohmann::json::parse(json.output.substr(json.output.find('{')));
+  EXPECT_TRUE(j["ok"].get<bool>());
+  EXPECT_EQ(j["warnings"], 1);
+  for (const auto& inv : j["invariants"])
+    EXPECT_EQ(inv["severity"], inv["id"] == "I-UNREF" ? "warning" : "error") << inv["id"];
+  const auto strict = run_hexref({"check", path.string(), "--strict"});
+  EXPECT_EQ(strict.exit_code, 1) << strict.output;
+  EXPECT_NE(strict.output.find("I-UNREF  FAILED"), std::string::npos) << strict.output;
 }
 
 TEST(CheckCli, CatchesVertexPushedAcrossItsNeighbours) {

@@ -46,15 +46,36 @@ HexMesh grid(int n, int m) {
   return mesh;
 }
 
-// The conformity check as it was written with std::map / std::set (the reference).
+std::string ids_text(const std::array<uint32_t, 4>& c) {
+  return "(" + std::to_string(c[0]) + " " + std::to_string(c[1]) + " " + std::to_string(c[2]) + " " +
+         std::to_string(c[3]) + ")";
+}
+
+// The conformity check as it was written with std::map / std::set (the reference), with issue 18's fold rule:
+// two uses of a face must be in opposite cyclic orders (the second is a rotation of the first reversed).
 InvariantReport reference_conformity(const HexMesh& mesh, const Box3& domain) {
   InvariantReport r{"I-CONF", "", 0, 0, {}};
-  std::map<FaceKey, std::pair<int, int64_t>> faces;
+  struct Uses {
+    int first = 0;  // the count
+    int64_t second = -1;  // the first hex
+    std::vector<int64_t> hexes;
+    std::vector<std::array<uint32_t, 4>> cycles;
+  };
+  std::map<FaceKey, Uses> faces;
   for (size_t e = 0; e < mesh.hexes.size(); ++e)
     for (int f = 0; f < 6; ++f) {
       auto& slot = faces[sorted_face(mesh.hexes[e], f)];
       if (slot.first++ == 0) slot.second = static_cast<int64_t>(e);
+      slot.hexes.push_back(static_cast<int64_t>(e));
+      std::array<uint32_t, 4> c;
+      for (int i = 0; i < 4; ++i) c[i] = mesh.hexes[e][kHexFaces[f][i]];
+      slot.cycles.push_back(c);
     }
+  auto rotations = [](std::array<uint32_t, 4> c) {
+    std::set<std::array<uint32_t, 4>> out;
+    for (int i = 0; i < 4; ++i, std::rotate(c.begin(), c.begin() + 1, c.end())) out.insert(c);
+    return out;
+  };
   std::map<std::pair<uint32_t, uint32_t>, uint32_t> edge_node;
   std::map<FaceKey, uint32_t> face_node;
   for (const HangingNode& h : mesh.hanging) {
@@ -93,15 +114,32 @@ InvariantReport reference_conformity(const HexMesh& mesh, const Box3& domain) {
   }
   for (const auto& [key, slot] : faces) {
     ++r.checked;
-    if (slot.first == 2 || covered.count(key)) continue;
+    const std::string face = "face " + ids_text(slot.cycles[0]);
+    if (slot.first == 2) {
+      auto reversed = slot.cycles[0];
+      std::reverse(reversed.begin(), reversed.end());
+      if (rotations(reversed).count(slot.cycles[1])) continue;
+      const std::string hexes = " is used by hexes " + std::to_string(slot.hexes[0]) + " and " + std::to_string(slot.hexes[1]);
+      r.add_violation(slot.second, rotations(slot.cycles[0]).count(slot.cycles[1])
+                                       ? face + hexes + " in the same cyclic order: a fold (both hexes lie on one side of it)"
+                                       : face + hexes + " with different edges (hex " + std::to_string(slot.hexes[1]) +
+                                             " has " + ids_text(slot.cycles[1]) + ")");
+      continue;
+    }
+    if (slot.first > 2) {
+      std::string d = face + " is used by " + std::to_string(slot.first) + " hexes:";
+      for (size_t i = 0; i < slot.hexes.size() && i < 8; ++i) d += " " + std::to_string(slot.hexes[i]);
+      r.add_violation(slot.second, slot.hexes.size() > 8 ? d + " ..." : d);
+      continue;
+    }
+    if (covered.count(key)) continue;
     bool on_box = false;
     for (int axis = 0; axis < 3; ++axis)
       for (double plane : {domain.lo[axis], domain.hi[axis]})
         on_box |= std::all_of(key.begin(), key.end(), [&](uint32_t v) { return mesh.vertices[v][axis] == plane; });
-    if (slot.first == 1 && on_box) continue;
-    r.add_violation(slot.second, "hex " + std::to_string(slot.second) + ": face (" + std::to_string(key[0]) + " " +
-                                     std::to_string(key[1]) + " " + std::to_string(key[2]) + " " + std::to_string(key[3]) +
-                                     ") is used by " + std::to_string(slot.first) + " hexes");
+    if (on_box) continue;
+    r.add_violation(slot.second, "hex " + std::to_string(slot.second) + ": " + face +
+                                     " is used by 1 hex and lies in no face of the domain box");
   }
   return r;
 }
@@ -153,7 +191,8 @@ TEST(FaceTable, ConformityMatchesMapReference) {
   HexMesh mesh = grid(6, 2);
   expect_same(check_conformity(mesh, domain), reference_conformity(mesh, domain));
   EXPECT_TRUE(check_conformity(mesh, domain).ok());
-  // Holes, a duplicated hex and a domain box too small: many violations, more than kMaxExamples.
+  // Holes, a duplicated hex (folds with hex 33 on its faces beside the holes, 3 hexes elsewhere) and a domain
+  // box too small: many violations, more than kMaxExamples.
   for (size_t e : {100u, 57u, 12u, 180u}) mesh.hexes.erase(mesh.hexes.begin() + e);
   mesh.hexes.push_back(mesh.hexes[33]);
   for (const Box3& box : {domain, Box3{{0, 0, 0}, {5, 6, 6}}}) {
