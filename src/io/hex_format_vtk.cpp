@@ -1,12 +1,15 @@
 // VTK legacy ASCII (.vtk) and VTK XML UnstructuredGrid (.vtu). Node order: VTK_HEXAHEDRON (type 12), 0-based,
 // identical to hexref's; no permutation.
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
 #include <cstring>
 #include <optional>
+#include <tuple>
 
 #include "io/hex_io_detail.h"
+#include "io/vtk_binary.h"
 
 namespace hexref::detail {
 
@@ -412,6 +415,7 @@ class XmlScanner {
     }
   }
   size_t pos() const { return pos_; }
+  void set_pos(size_t p) { pos_ = p; }
   std::string_view data() const { return data_; }
   [[noreturn]] void fail(ErrorKind kind, const std::string& msg) const {
     throw Error(kind, path_ + ":" + std::to_string(line_of(data_, pos_)) + ": " + msg, path_);
@@ -548,37 +552,15 @@ bool binary_as_int(VtuType t, const char* p, int64_t& out) {
   }
 }
 
-// Decodes one padded or unpadded base64 stream (no whitespace), appending to `out`; false on a bad character.
-bool decode_base64(std::string_view s, std::string& out) {
-  static const auto kTable = [] {
-    std::array<int8_t, 256> t{};
-    t.fill(-1);
-    const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    for (int i = 0; i < 64; ++i) t[static_cast<unsigned char>(alphabet[i])] = int8_t(i);
-    return t;
-  }();
-  size_t n = s.find('=');
-  if (n == std::string_view::npos) n = s.size();
-  for (size_t i = n; i < s.size(); ++i)
-    if (s[i] != '=') return false;
-  const size_t start = out.size();
-  out.resize(start + n / 4 * 3 + 3);
-  char* dst = out.data() + start;
-  uint32_t acc = 0;
-  int bits = 0;
-  for (size_t i = 0; i < n; ++i) {
-    int v = kTable[static_cast<unsigned char>(s[i])];
-    if (v < 0) return false;
-    acc = (acc << 6) | uint32_t(v);
-    bits += 6;
-    if (bits >= 8) {
-      bits -= 8;
-      *dst++ = static_cast<char>((acc >> bits) & 0xff);
-    }
-  }
-  out.resize(static_cast<size_t>(dst - out.data()));
-  return true;
-}
+// One DataArray as the file declares it; `begin, end` is its inline text (ascii or base64).
+struct ArraySpec {
+  std::string_view parent, name, format;
+  VtuType type = VtuType::Float64;
+  int64_t ncomp = 1;
+  size_t begin = 0, end = 0;
+  uint64_t offset = 0;  // appended: from just past the '_' of <AppendedData>
+  size_t line = 0;
+};
 
 class VtuReader {
  public:
@@ -600,11 +582,11 @@ class VtuReader {
         seen_root = true;
       }
       if (tag.name == "Piece") piece(tag);
-      if (tag.name == "AppendedData") xml_.fail(ErrorKind::UnsupportedFormat, "appended VTU data is not supported");
-      if (tag.name == "DataArray" && !tag.self_closing) {
+      if (tag.name == "DataArray") {
         data_array(tag, stack.empty() ? std::string_view() : stack.back());
         continue;  // data_array consumed the closing tag
       }
+      if (tag.name == "AppendedData" && !tag.self_closing) appended_data(tag);  // leaves the scanner at its end tag
       if (!tag.self_closing) {
         if (stack.size() > 64) xml_.fail(ErrorKind::Garbage, "XML nested too deeply");
         stack.push_back(tag.name);
@@ -613,6 +595,8 @@ class VtuReader {
     if (!seen_root) xml_.fail(ErrorKind::Garbage, "not a VTK XML file");
     if (!stack.empty()) xml_.fail(ErrorKind::Truncated, "unclosed XML element " + quote_token(stack.back()));
     if (pieces_ != 1) xml_.fail(ErrorKind::Garbage, "no Piece");
+    if (!pending_.empty())
+      xml_.fail(ErrorKind::Garbage, "DataArray " + quote_token(pending_.front().name) + " is appended, but there is no AppendedData");
     return finish();
   }
 
@@ -621,14 +605,17 @@ class VtuReader {
     if (t.name != "VTKFile") xml_.fail(ErrorKind::Garbage, "not a VTK XML file (root " + quote_token(t.name) + ")");
     if (t.attr("type").value_or("") != "UnstructuredGrid")
       xml_.fail(ErrorKind::UnsupportedFormat, "VTK XML file is not an UnstructuredGrid");
-    if (t.attr("compressor"))
-      xml_.fail(ErrorKind::UnsupportedFormat, "compressed VTU (" + std::string(*t.attr("compressor")) +
-                                                  ") is not supported; write it uncompressed");
+    // VTK also offers LZ4 and LZMA; zlib is what VTK, ParaView and meshio write by default.
+    const std::string_view compressor = t.attr("compressor").value_or("");
+    if (compressor == "vtkZLibDataCompressor") layout_.zlib = true;
+    else if (!compressor.empty())
+      xml_.fail(ErrorKind::UnsupportedFormat, "compressor " + quote_token(compressor) +
+                                                  " is not supported (only vtkZLibDataCompressor or none)");
     if (t.attr("byte_order").value_or("LittleEndian") != "LittleEndian")
       xml_.fail(ErrorKind::UnsupportedFormat, "big-endian VTU is not supported");
     std::string_view header = t.attr("header_type").value_or("UInt32");
-    if (header == "UInt64") header_bytes_ = 8;
-    else if (header == "UInt32") header_bytes_ = 4;
+    if (header == "UInt64") layout_.header_bytes = 8;
+    else if (header == "UInt32") layout_.header_bytes = 4;
     else xml_.fail(ErrorKind::UnsupportedFormat, "header_type " + quote_token(header) + " is not supported");
   }
 
@@ -649,80 +636,156 @@ class VtuReader {
   struct Array {
     VtuType type;
     bool ascii;
-    size_t begin, end;  // the text between the tags
-    std::string bytes;  // binary: the decoded data
-    size_t count;       // number of values
+    size_t begin, end;  // ascii: the text
+    std::string bytes;  // binary: the data
+    size_t count;       // binary: number of values
   };
 
-  void data_array(const XmlTag& t, std::string_view parent) {
-    size_t begin = t.end;
-    size_t close = data_.find('<', begin);
-    XmlTag end_tag;
-    if (close == std::string_view::npos || !xml_.next(end_tag)) xml_.fail(ErrorKind::Truncated, "unterminated DataArray");
-    if (!end_tag.closing || end_tag.name != "DataArray") xml_.fail(ErrorKind::Garbage, "DataArray must contain only data");
-    std::string_view name = t.attr("Name").value_or("");
-    const bool wanted = (parent == "Points" && !points_) || (parent == "Cells" && (name == "connectivity" ||
-                        name == "offsets" || name == "types")) || (parent == "CellData" && (name == "region" || name == "level"));
-    if (!wanted) return;
-    auto type = vtu_type(t.attr("type").value_or(""));
-    if (!type) xml_.fail(ErrorKind::UnsupportedFormat, "DataArray type " + quote_token(t.attr("type").value_or("")) + " is not supported");
-    int64_t ncomp = 1;
-    if (auto c = t.attr("NumberOfComponents"); c && (!parse_int(*c, ncomp) || ncomp < 1 || ncomp > 64))
-      xml_.fail(ErrorKind::Garbage, "bad NumberOfComponents");
-    std::string_view format = t.attr("format").value_or("");
-    Array a{*type, format == "ascii", begin, close, {}, 0};
-    if (format == "appended") xml_.fail(ErrorKind::UnsupportedFormat, "appended VTU data is not supported");
-    if (format != "ascii" && format != "binary") xml_.fail(ErrorKind::Garbage, "DataArray format " + quote_token(format));
-    if (!a.ascii) decode_binary(a);
-    if (parent == "Points") {
-      if (ncomp != 3) xml_.fail(ErrorKind::Garbage, "Points must have 3 components");
-      points_ = true;
-      read_points(a);
-    } else if (name == "connectivity") {
-      cells_.connectivity = read_ints(a, -1, "connectivity");
-    } else if (name == "offsets") {
-      cells_.offsets = read_ints(a, num_cells_, "offsets");
-    } else if (name == "types") {
-      cells_.types = read_ints(a, num_cells_, "types");
-    } else {
-      if (ncomp != 1) xml_.fail(ErrorKind::Garbage, std::string(name) + " must have 1 component");
-      std::vector<int64_t> v = read_ints(a, num_cells_, std::string(name).c_str(), true);
-      auto& target = name == "region" ? mesh_.region : mesh_.level;
-      target.resize(v.size());
-      for (size_t i = 0; i < v.size(); ++i) {
-        if (v[i] < INT32_MIN || v[i] > INT32_MAX) xml_.fail(ErrorKind::Garbage, std::string(name) + " value out of range");
-        target[i] = static_cast<int32_t>(v[i]);
+  // The data text of a DataArray: its first non-blank text. VTK 9 puts <InformationKey> elements after the data
+  // (and, for appended arrays, alone): they are skipped. Consumes the closing tag.
+  std::pair<size_t, size_t> array_text(const XmlTag& t) {
+    std::pair<size_t, size_t> text{t.end, t.end};
+    if (t.self_closing) return text;
+    bool found = false;
+    int depth = 0;
+    for (XmlTag child;;) {
+      const size_t from = xml_.pos(), lt = data_.find('<', from);
+      if (lt == std::string_view::npos || !xml_.next(child)) xml_.fail(ErrorKind::Truncated, "unterminated DataArray");
+      if (!found && depth == 0) {
+        std::string_view s = data_.substr(from, lt - from);
+        const size_t first = s.find_first_not_of(" \t\r\n");
+        if (first != std::string_view::npos) text = {from + first, lt}, found = true;
       }
+      if (child.closing && depth == 0) {
+        if (child.name != "DataArray") xml_.fail(ErrorKind::Garbage, "unbalanced closing tag " + quote_token(child.name));
+        return text;
+      }
+      if (child.name == "DataArray" && !child.closing) xml_.fail(ErrorKind::Garbage, "DataArray inside a DataArray");
+      if (depth > 64) xml_.fail(ErrorKind::Garbage, "XML nested too deeply");
+      if (child.closing) --depth;
+      else if (!child.self_closing) ++depth;
     }
   }
 
-  // Binary inline data: base64 of [header: byte count][data]; VTK encodes header and data as two padded
-  // streams, meshio as one. A '=' at the end of the header's own base64 group tells them apart.
-  void decode_binary(Array& a) {
-    std::string text;
-    text.reserve(a.end - a.begin);
-    for (size_t i = a.begin; i < a.end; ++i)
-      if (!(data_[i] == ' ' || data_[i] == '\n' || data_[i] == '\r' || data_[i] == '\t')) text.push_back(data_[i]);
-    const size_t header_chars = 4 * ((header_bytes_ + 2) / 3);
-    std::string header, body;
-    bool ok;
-    if (text.size() >= header_chars && text[header_chars - 1] == '=') {
-      ok = decode_base64(std::string_view(text).substr(0, header_chars), header) &&
-           decode_base64(std::string_view(text).substr(header_chars), body);
-    } else {
-      ok = decode_base64(text, body);
-      header = body.substr(0, std::min(body.size(), header_bytes_));
-      body.erase(0, header.size());
+  bool wanted(const ArraySpec& s) const {
+    return (s.parent == "Points" && !points_) ||
+           (s.parent == "Cells" && (s.name == "connectivity" || s.name == "offsets" || s.name == "types")) ||
+           (s.parent == "CellData" && (s.name == "region" || s.name == "level"));
+  }
+
+  void data_array(const XmlTag& t, std::string_view parent) {
+    ArraySpec s;
+    s.parent = parent;
+    s.name = t.attr("Name").value_or("");
+    s.format = t.attr("format").value_or("");
+    s.line = line_at(xml_.pos());
+    if (s.format == "appended") {
+      int64_t offset = 0;
+      if (!parse_int(t.attr("offset").value_or(""), offset) || offset < 0)
+        xml_.fail(ErrorKind::Garbage, "appended DataArray " + quote_token(s.name) + " has no valid offset");
+      s.offset = uint64_t(offset);
+      appended_offsets_.push_back(s.offset);
     }
-    if (!ok) xml_.fail(ErrorKind::Garbage, "bad base64 in DataArray");
-    if (header.size() < header_bytes_) xml_.fail(ErrorKind::Truncated, "DataArray shorter than its header");
-    uint64_t nbytes = header_bytes_ == 8 ? load<uint64_t>(header.data()) : load<uint32_t>(header.data());
-    if (nbytes > body.size()) xml_.fail(ErrorKind::Truncated, "DataArray holds fewer bytes than its header says");
-    body.resize(nbytes);  // base64 padding may leave up to 2 extra bytes
+    std::tie(s.begin, s.end) = array_text(t);
+    if (!wanted(s)) return;
+    auto type = vtu_type(t.attr("type").value_or(""));
+    if (!type) xml_.fail(ErrorKind::UnsupportedFormat, "DataArray type " + quote_token(t.attr("type").value_or("")) + " is not supported");
+    s.type = *type;
+    if (auto c = t.attr("NumberOfComponents"); c && (!parse_int(*c, s.ncomp) || s.ncomp < 1 || s.ncomp > 64))
+      xml_.fail(ErrorKind::Garbage, "bad NumberOfComponents");
+    if (s.parent == "Points") points_ = true;  // the first array of <Points> is the points
+    if (s.format == "appended") {
+      pending_.push_back(s);
+      return;
+    }
+    if (s.format != "ascii" && s.format != "binary") xml_.fail(ErrorKind::Garbage, "DataArray format " + quote_token(s.format));
+    Array a{s.type, s.format == "ascii", s.begin, s.end, {}, 0};
+    if (!a.ascii) {
+      const vtk_xml::Where at = where(s);
+      set_binary(a, vtk_xml::array_data(vtk_xml::decode_base64(data_.substr(s.begin, s.end - s.begin), at), layout_, at), s);
+    }
+    use(s, a);
+  }
+
+  // Line numbers for the arrays' messages, counted on from the previous array (arrays come in file order).
+  size_t line_at(size_t pos) {
+    if (pos < counted_to_) counted_to_ = 0, line_ = 1;
+    line_ += size_t(std::count(data_.begin() + std::ptrdiff_t(counted_to_), data_.begin() + std::ptrdiff_t(pos), '\n'));
+    counted_to_ = pos;
+    return line_;
+  }
+
+  vtk_xml::Where where(const ArraySpec& s) const {
+    return {path_, path_ + ":" + std::to_string(s.line) + ": DataArray " + quote_token(s.name)};
+  }
+
+  // <AppendedData encoding="raw|base64"> _<arrays>: each array's bytes run from its offset to the next array's
+  // offset (or the end of the section); base64 offsets count characters. Raw bytes may contain '<', so the end is
+  // the last </AppendedData> of the file, and the scanner resumes there.
+  void appended_data(const XmlTag& t) {
+    const std::string_view encoding = t.attr("encoding").value_or("raw");
+    if (encoding != "raw" && encoding != "base64")
+      xml_.fail(ErrorKind::UnsupportedFormat, "AppendedData encoding " + quote_token(encoding) + " is not supported");
+    const size_t underscore = data_.find_first_not_of(" \t\r\n", t.end);
+    if (underscore == std::string_view::npos || data_[underscore] != '_')
+      xml_.fail(ErrorKind::Garbage, "AppendedData does not start with '_'");
+    const size_t close = data_.rfind("</AppendedData");
+    if (close == std::string_view::npos || close <= underscore) xml_.fail(ErrorKind::Truncated, "AppendedData is not closed");
+    const std::string_view section = data_.substr(underscore + 1, close - underscore - 1);
+    std::sort(appended_offsets_.begin(), appended_offsets_.end());
+    for (const ArraySpec& s : pending_) {
+      const vtk_xml::Where at = where(s);
+      if (s.offset > section.size())
+        throw Error(ErrorKind::Truncated, at.where + ": offset " + std::to_string(s.offset) + " is past the end of AppendedData (" +
+                                              std::to_string(section.size()) + " bytes)", path_);
+      auto next = std::upper_bound(appended_offsets_.begin(), appended_offsets_.end(), s.offset);
+      const uint64_t end = next == appended_offsets_.end() ? section.size() : std::min<uint64_t>(*next, section.size());
+      const std::string_view slice = section.substr(size_t(s.offset), size_t(end - s.offset));
+      Array a{s.type, false, 0, 0, {}, 0};
+      set_binary(a, encoding == "raw" ? vtk_xml::array_data(slice, layout_, at)
+                                      : vtk_xml::array_data(vtk_xml::decode_base64(slice, at), layout_, at), s);
+      use(s, a);
+    }
+    pending_.clear();
+    xml_.set_pos(close);
+  }
+
+  void set_binary(Array& a, std::string bytes, const ArraySpec& s) {
     const size_t size = type_size(a.type);
-    if (nbytes % size != 0) xml_.fail(ErrorKind::Garbage, "DataArray byte count is not a multiple of its type size");
-    a.count = nbytes / size;
-    a.bytes = std::move(body);
+    if (bytes.size() % size != 0)
+      throw Error(ErrorKind::Garbage, where(s).where + ": " + std::to_string(bytes.size()) +
+                                          " bytes are not a whole number of " + std::string(data_type_name(a.type)), path_);
+    a.count = bytes.size() / size;
+    a.bytes = std::move(bytes);
+  }
+
+  static std::string_view data_type_name(VtuType t) {
+    static constexpr const char* kNames[] = {"Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64", "UInt64",
+                                             "Float32", "Float64"};
+    return kNames[static_cast<int>(t)];
+  }
+
+  void use(const ArraySpec& s, Array& a) {
+    if (s.parent == "Points") {
+      if (s.ncomp != 3) xml_.fail(ErrorKind::Garbage, "Points must have 3 components");
+      read_points(a);
+    } else if (s.name == "connectivity") {
+      cells_.connectivity = read_ints(a, -1, "connectivity");
+    } else if (s.name == "offsets") {
+      cells_.offsets = read_ints(a, num_cells_, "offsets");
+    } else if (s.name == "types") {
+      cells_.types = read_ints(a, num_cells_, "types");
+    } else {
+      const std::string name(s.name);
+      if (s.ncomp != 1) xml_.fail(ErrorKind::Garbage, name + " must have 1 component");
+      std::vector<int64_t> v = read_ints(a, num_cells_, name.c_str(), true);
+      auto& target = name == "region" ? mesh_.region : mesh_.level;
+      target.resize(v.size());
+      for (size_t i = 0; i < v.size(); ++i) {
+        if (v[i] < INT32_MIN || v[i] > INT32_MAX) xml_.fail(ErrorKind::Garbage, name + " value out of range");
+        target[i] = static_cast<int32_t>(v[i]);
+      }
+    }
   }
 
   void expect_count(const Array& a, size_t count, const char* what) {
@@ -812,7 +875,10 @@ class VtuReader {
   const std::string& path_;
   std::string_view data_;
   XmlScanner xml_;
-  size_t header_bytes_ = 4;
+  vtk_xml::BinaryLayout layout_;
+  std::vector<ArraySpec> pending_;         // appended arrays, read at <AppendedData>
+  std::vector<uint64_t> appended_offsets_;  // of every appended array: where each one ends
+  size_t counted_to_ = 0, line_ = 1;
   int pieces_ = 0;
   int64_t num_points_ = 0, num_cells_ = 0;
   bool points_ = false;

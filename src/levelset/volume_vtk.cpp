@@ -2,10 +2,10 @@
 // ascii, inline base64 binary and appended (raw or base64) arrays, uncompressed or vtkZLibDataCompressor blocks.
 #include <algorithm>
 #include <cctype>
-#include <cstring>
 #include <map>
 
 #include "core/error.h"
+#include "io/vtk_binary.h"
 #include "levelset/volume_reader_detail.h"
 
 namespace hexref {
@@ -190,52 +190,39 @@ std::vector<int64_t> extent6(const std::string& s, const std::string& file, cons
   return e;
 }
 
-struct BinaryLayout {
-  bool big = false;
-  int header_bytes = 4;
-  bool compressed = false;
-};
+using vtk_xml::BinaryLayout;
 
-uint64_t header_int(const std::string& bytes, size_t at, const BinaryLayout& l, const std::string& file) {
-  if (at + l.header_bytes > bytes.size()) fail(ErrorKind::Truncated, file, "binary array header ends early");
-  if (l.header_bytes == 4) return static_cast<uint64_t>(decode_samples(bytes, at, SampleType::UInt32, l.big, 1, file)[0]);
-  uint64_t x;
-  unsigned char b[8];
-  std::memcpy(b, bytes.data() + at, 8);
-  if (l.big) std::reverse(b, b + 8);
-  std::memcpy(&x, b, 8);
-  return x;
+// Data of one binary array (after base64 decoding where it applies), starting at `at`; the grid needs `expected` bytes.
+std::string array_payload(std::string_view bytes, size_t at, const BinaryLayout& l, int64_t expected,
+                          const std::string& file) {
+  const std::string data = vtk_xml::array_data(bytes.substr(std::min(at, bytes.size())), l, {file, file});
+  if (static_cast<int64_t>(data.size()) != expected)
+    fail(ErrorKind::Garbage, file, "array holds " + std::to_string(data.size()) + " bytes, the grid needs " + std::to_string(expected));
+  return data;
 }
 
-// Payload bytes of one binary array (after base64 decoding where it applies), starting at `at`.
-std::string array_payload(const std::string& bytes, size_t at, const BinaryLayout& l, int64_t expected,
-                          const std::string& file) {
-  if (!l.compressed) {
-    const uint64_t n = header_int(bytes, at, l, file);
-    if (n != static_cast<uint64_t>(expected))
-      fail(ErrorKind::Garbage, file, "array holds " + std::to_string(n) + " bytes, the grid needs " + std::to_string(expected));
-    if (at + l.header_bytes + n > bytes.size())
-      fail(ErrorKind::Truncated, file, "array data end early (" + std::to_string(bytes.size() - at - l.header_bytes) +
-                                           " of " + std::to_string(n) + " bytes)");
-    return bytes.substr(at + l.header_bytes, n);
+// An appended base64 array: VTK encodes its header and its data as two streams, each padded; decodes just these
+// (the text goes on with the other arrays).
+std::string appended_base64_array(std::string_view encoded, const BinaryLayout& l, const std::string& file) {
+  const vtk_xml::Where at{file, file};
+  auto chars = [](uint64_t bytes) { return (bytes + 2) / 3 * 4; };
+  auto part = [&](uint64_t from, uint64_t n) {  // clamped: a short text gives a short array, reported as Truncated
+    from = std::min<uint64_t>(from, encoded.size());
+    return encoded.substr(size_t(from), size_t(std::min<uint64_t>(n, encoded.size() - from)));
+  };
+  const uint64_t hb = uint64_t(l.header_bytes);
+  uint64_t header_chars = chars(hb), data_bytes = 0;
+  std::string head = vtk_xml::decode_base64(part(0, chars((l.zlib ? 3 : 1) * hb)), at);
+  if (l.zlib) {
+    const uint64_t blocks = vtk_xml::header_int(head, 0, l, at);
+    if (blocks > encoded.size()) fail(ErrorKind::Truncated, file, "appended array header ends early");
+    header_chars = chars((3 + blocks) * hb);
+    head = vtk_xml::decode_base64(part(0, header_chars), at);
+    for (uint64_t b = 0; b < blocks; ++b) data_bytes += std::min<uint64_t>(vtk_xml::header_int(head, 3 + b, l, at), encoded.size());
+  } else {
+    data_bytes = std::min<uint64_t>(vtk_xml::header_int(head, 0, l, at), encoded.size());
   }
-  // vtkZLibDataCompressor: [blocks, block size, last block size, compressed sizes...] then the blocks.
-  const uint64_t blocks = header_int(bytes, at, l, file);
-  const uint64_t block = header_int(bytes, at + l.header_bytes, l, file);
-  const uint64_t last = header_int(bytes, at + 2 * l.header_bytes, l, file);
-  if (blocks > bytes.size()) fail(ErrorKind::Garbage, file, "compressed array header is corrupt");
-  std::string out;
-  size_t data_at = at + (3 + blocks) * l.header_bytes;
-  for (uint64_t b = 0; b < blocks; ++b) {
-    const uint64_t csize = header_int(bytes, at + (3 + b) * l.header_bytes, l, file);
-    if (data_at + csize > bytes.size()) fail(ErrorKind::Truncated, file, "compressed block ends early");
-    const int64_t usize = static_cast<int64_t>(b + 1 == blocks && last != 0 ? last : block);
-    out += inflate_bytes(bytes.substr(data_at, csize), usize, file);
-    data_at += csize;
-  }
-  if (static_cast<int64_t>(out.size()) != expected)
-    fail(ErrorKind::Garbage, file, "array holds " + std::to_string(out.size()) + " bytes, the grid needs " + std::to_string(expected));
-  return out;
+  return head + vtk_xml::decode_base64(part(header_chars, chars(data_bytes)), at);
 }
 
 }  // namespace
@@ -248,7 +235,7 @@ ScalarVolume read_vti(const std::string& path) {
   if (tag.attr["type"] != "ImageData")
     fail(ErrorKind::UnsupportedFormat, path, "VTKFile type '" + tag.attr["type"] + "' is not ImageData");
   BinaryLayout layout;
-  layout.big = tag.attr.count("byte_order") && tag.attr["byte_order"] == "BigEndian";
+  layout.big_endian = tag.attr.count("byte_order") && tag.attr["byte_order"] == "BigEndian";
   if (tag.attr.count("header_type")) {
     const std::string h = tag.attr["header_type"];
     if (h == "UInt64") layout.header_bytes = 8;
@@ -257,7 +244,7 @@ ScalarVolume read_vti(const std::string& path) {
   if (tag.attr.count("compressor") && !tag.attr["compressor"].empty()) {
     if (tag.attr["compressor"] != "vtkZLibDataCompressor")
       fail(ErrorKind::UnsupportedFormat, path, "compressor '" + tag.attr["compressor"] + "' is not read");
-    layout.compressed = true;
+    layout.zlib = true;
   }
   ScalarVolume v;
   std::vector<int64_t> whole;
@@ -318,9 +305,10 @@ ScalarVolume read_vti(const std::string& path) {
     v.values = parse_ascii_values(text, array.end, array_text_end, v.count(), path, false);
     v.format = "vti-ascii";
   } else if (format == "binary") {
-    const std::string decoded = decode_base64(text.substr(array.end, array_text_end - array.end), path);
-    v.values = decode_samples(array_payload(decoded, 0, layout, bytes, path), 0, type, layout.big, v.count(), path);
-    v.format = layout.compressed ? "vti-binary-zlib" : "vti-binary";
+    const std::string decoded =
+        vtk_xml::decode_base64(std::string_view(text).substr(array.end, array_text_end - array.end), {path, path});
+    v.values = decode_samples(array_payload(decoded, 0, layout, bytes, path), 0, type, layout.big_endian, v.count(), path);
+    v.format = layout.zlib ? "vti-binary-zlib" : "vti-binary";
   } else if (format == "appended") {
     if (tag.name != "AppendedData") fail(ErrorKind::Garbage, path, "format=\"appended\" but no <AppendedData>");
     const std::string encoding = tag.attr.count("encoding") ? tag.attr["encoding"] : "raw";
@@ -331,30 +319,13 @@ ScalarVolume read_vti(const std::string& path) {
     const size_t start = underscore + 1 + static_cast<size_t>(offset);
     if (start > text.size()) fail(ErrorKind::Truncated, path, "appended data end before the array's offset");
     if (encoding == "raw") {
-      v.values = decode_samples(array_payload(text, start, layout, bytes, path), 0, type, layout.big, v.count(), path);
-      v.format = layout.compressed ? "vti-appended-raw-zlib" : "vti-appended-raw";
+      v.values = decode_samples(array_payload(text, start, layout, bytes, path), 0, type, layout.big_endian, v.count(), path);
+      v.format = layout.zlib ? "vti-appended-raw-zlib" : "vti-appended-raw";
     } else if (encoding == "base64") {
       size_t end = text.find('<', start);  // base64 text ends at </AppendedData>
       if (end == std::string::npos) end = text.size();
-      // Header and data are encoded apart: decode the header first to know where the data end.
-      const size_t header_chars = ((layout.compressed ? 3 : 1) * layout.header_bytes + 2) / 3 * 4;
-      std::string head = decode_base64(text.substr(start, std::min(header_chars, end - start)), path);
-      size_t total_chars = end - start;
-      if (layout.compressed) {
-        const uint64_t blocks = header_int(head, 0, layout, path);
-        const size_t full = ((3 + blocks) * layout.header_bytes + 2) / 3 * 4;
-        if (full > total_chars) fail(ErrorKind::Truncated, path, "appended array header ends early");
-        head = decode_base64(text.substr(start, full), path);
-        uint64_t csum = 0;
-        for (uint64_t b = 0; b < blocks; ++b) csum += header_int(head, (3 + b) * layout.header_bytes, layout, path);
-        const std::string body = decode_base64(text.substr(start + full, std::min<size_t>((csum + 2) / 3 * 4, total_chars - full)), path);
-        v.values = decode_samples(array_payload(head + body, 0, layout, bytes, path), 0, type, layout.big, v.count(), path);
-      } else {
-        const uint64_t n = header_int(head, 0, layout, path);
-        const size_t body_chars = std::min<size_t>((n + 2) / 3 * 4, total_chars - header_chars);
-        const std::string body = decode_base64(text.substr(start + header_chars, body_chars), path);
-        v.values = decode_samples(array_payload(head + body, 0, layout, bytes, path), 0, type, layout.big, v.count(), path);
-      }
+      const std::string array = appended_base64_array(std::string_view(text).substr(start, end - start), layout, path);
+      v.values = decode_samples(array_payload(array, 0, layout, bytes, path), 0, type, layout.big_endian, v.count(), path);
       v.format = "vti-appended-base64";
     } else {
       fail(ErrorKind::UnsupportedFormat, path, "AppendedData encoding '" + encoding + "' is not read");

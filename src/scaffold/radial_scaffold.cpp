@@ -16,7 +16,7 @@ struct QLess {
 };
 
 // Corner i of a hex: det[n0 - c, n1 - c, n2 - c] with the neighbours of core/hex_mesh.h.
-int corner_sign(const std::vector<QPoint>& pts, const Hex& h, int i) {
+Sign corner_sign(const std::vector<QPoint>& pts, const Hex& h, int i) {
   const auto& n = kCornerNeighbours[i];
   return orient(pts[h[i]], pts[h[n[0]]], pts[h[n[1]]], pts[h[n[2]]]);
 }
@@ -95,7 +95,7 @@ QPoint rounded(const QPoint& p) { return to_q(to_double(p)); }
 bool all_corners_positive(const CellHexes& hexes) {
   for (const Hex& h : hexes.hexes)
     for (int i = 0; i < 8; ++i)
-      if (corner_sign(hexes.points, h, i) <= 0) return false;
+      if (corner_sign(hexes.points, h, i) != Sign::Positive) return false;
   return true;
 }
 

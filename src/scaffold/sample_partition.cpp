@@ -5,7 +5,7 @@
 #include <string>
 
 #include "core/error.h"
-#include "scaffold/exact_geometry.h"
+#include "exact/rational_geometry.h"
 #include "scaffold/sample_grid.h"
 
 namespace hexref::scaffold {

@@ -64,14 +64,14 @@ struct MeetTester {
 std::vector<const TriangleRef*> star_breakers(const std::vector<SurfaceObject>& objects, int own,
                                               const std::vector<TriangleRef>& in_cell, const QPoint& centre, bool first_only) {
   std::vector<const TriangleRef*> out;
-  int sigma = 0;
+  Sign sigma = Sign::Zero;
   for (const TriangleRef& r : in_cell) {
     if (r.object != own) continue;
     const SurfaceMesh& m = objects[r.object].mesh;
     const Tri& t = m.triangles[r.triangle];
-    const int s = orient(centre, to_q(m.vertices[t[0]]), to_q(m.vertices[t[1]]), to_q(m.vertices[t[2]]));
-    if (sigma == 0 && s != 0) sigma = s;
-    if (s == 0 || s != sigma) {
+    const Sign s = orient(centre, to_q(m.vertices[t[0]]), to_q(m.vertices[t[1]]), to_q(m.vertices[t[2]]));
+    if (sigma == Sign::Zero && s != Sign::Zero) sigma = s;
+    if (s == Sign::Zero || s != sigma) {
       out.push_back(&r);
       if (first_only) break;
     }

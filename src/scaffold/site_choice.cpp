@@ -30,7 +30,7 @@ bool strictly_inside_polytope(const ConvexPolytope& cell, const QPoint& p) {
   // Every face's plane from three of its vertices (outward by the counter-clockwise loop).
   for (const auto& face : cell.faces) {
     const QPoint& a = cell.vertices[face.loop[0]];
-    if (orient(a, cell.vertices[face.loop[1]], cell.vertices[face.loop[2]], p) >= 0) return false;
+    if (orient(a, cell.vertices[face.loop[1]], cell.vertices[face.loop[2]], p) != Sign::Negative) return false;
   }
   return true;
 }

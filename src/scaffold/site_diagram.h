@@ -2,12 +2,12 @@
 // inside one object, clipped to the box. Every cell is convex, contains its site strictly, and its faces are
 // labelled by the neighbouring site or box face that made them, so that shared faces are found by label.
 //
-// Arithmetic: exact (rational clipping, exact_geometry.h). Site positions are doubles, taken exactly.
+// Arithmetic: exact (rational clipping, exact/rational_geometry.h). Site positions are doubles, taken exactly.
 #pragma once
 #include <cstdint>
 #include <vector>
 
-#include "scaffold/exact_geometry.h"
+#include "exact/rational_geometry.h"
 
 namespace hexref::scaffold {
 

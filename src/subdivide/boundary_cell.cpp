@@ -1,12 +1,10 @@
 #include "subdivide/boundary_cell.h"
 
-#include <gmpxx.h>
-
-#include <cmath>
 #include <map>
 #include <numeric>
 
 #include "core/hex_mesh.h"
+#include "exact/compare_products.h"
 
 namespace hexref {
 
@@ -39,7 +37,8 @@ int8_t decide_face(int f, const std::array<bool, 8>& inside, const std::array<do
   const int i0 = inside[q[0]] ? 0 : 1;
   // Inside corners joined iff the saddle of the bilinear interpolant is inside: |va vc| > |vb vd|.
   // A tie puts the saddle value at 0, which counts as outside (the tie rule of S38).
-  return compare_products(value[q[i0]], value[q[i0 + 2]], value[q[i0 + 1]], value[q[(i0 + 3) % 4]]) > 0 ? 1 : 0;
+  const Sign saddle = exact::compare_abs_products(value[q[i0]], value[q[i0 + 2]], value[q[i0 + 1]], value[q[(i0 + 3) % 4]]);
+  return saddle == Sign::Positive ? 1 : 0;
 }
 
 FaceContour face_contour(int f, const std::array<bool, 8>& inside, int8_t joined) {
@@ -74,15 +73,6 @@ FaceContour face_contour(int f, const std::array<bool, 8>& inside, int8_t joined
 }
 
 }  // namespace
-
-int compare_products(double a, double b, double c, double d) {
-  const double p = std::fabs(a * b), q = std::fabs(c * d);
-  // Each product carries at most half an ulp of relative error; a gap above 4 ulps is certain.
-  const double gap = std::fabs(p - q), scale = std::fmax(p, q) * 0x1p-50;
-  if (gap > scale && std::isfinite(gap) && scale > 0x1p-900) return p > q ? 1 : -1;
-  const mpq_class ep = abs(mpq_class(a) * mpq_class(b)), eq = abs(mpq_class(c) * mpq_class(d));
-  return cmp(ep, eq) > 0 ? 1 : (cmp(ep, eq) < 0 ? -1 : 0);
-}
 
 std::array<int8_t, 6> decide_faces(const std::array<bool, 8>& inside, const std::array<double, 8>& value) {
   std::array<int8_t, 6> joined;

@@ -4,8 +4,8 @@
 //
 // Local numbering: corners 0..7 (VTK order), the cut point of cube edge e (kHexEdges order) is 8+e.
 // Face ambiguities are resolved by the asymptotic decider of the bilinear interpolant (sign of
-// |v_a v_c| - |v_b v_d|, decided exactly); a loop of cut points on the cube's surface always bounds one
-// cap polygon, so every piece is a topological ball whose vertices all have degree 3.
+// |v_a v_c| - |v_b v_d|, decided exactly by exact/compare_products.h); a loop of cut points on the cube's
+// surface always bounds one cap polygon, so every piece is a topological ball whose vertices all have degree 3.
 // Arithmetic: the decider is exact on the given doubles; everything else is combinatorial.
 #pragma once
 #include <array>
@@ -42,8 +42,5 @@ std::array<int8_t, 6> decide_faces(const std::array<bool, 8>& inside, const std:
 // separating f would split the piece. One centre cannot see along a bridge (its midpoint subdivision can be
 // inverted), so the final split separates such faces where the neighbour allows it (spec/subdivision.md).
 bool face_makes_bridge(const std::array<bool, 8>& inside, const std::array<int8_t, 6>& joined, int f);
-
-// Exact sign of |a*b| - |c*d| for doubles.
-int compare_products(double a, double b, double c, double d);
 
 }  // namespace hexref

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <functional>
@@ -79,6 +81,35 @@ inline Error expect_error(ErrorKind kind, const std::function<void()>& f, const 
   }
   ADD_FAILURE() << what << ": no error";
   return Error(ErrorKind::InvariantViolated, "no error");
+}
+
+// Python scripts of the cross-reading tests run with Debian's interpreter, which has python3-meshio / python3-vtk9.
+inline constexpr const char* kPython = "/usr/bin/python3";
+
+inline bool have_python_module(const std::string& module) {
+  return std::system((std::string(kPython) + " -c 'import " + module + "' >/dev/null 2>&1").c_str()) == 0;
+}
+
+// Runs a python script with arguments; returns stdout+stderr, fails the test on a non-zero exit.
+inline std::string run_python(const std::filesystem::path& dir, const std::string& script,
+                              const std::vector<std::string>& args) {
+  std::filesystem::path file = dir / "script.py";
+  {
+    std::FILE* f = std::fopen(file.c_str(), "w");
+    if (f) std::fputs(script.c_str(), f), std::fclose(f);
+  }
+  std::string cmd = std::string(kPython) + " '" + file.string() + "'";
+  for (const auto& a : args) cmd += " '" + a + "'";
+  cmd += " 2>&1";
+  std::string out;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (!pipe) return out;
+  char buf[4096];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
+  int status = ::pclose(pipe);
+  EXPECT_EQ(status, 0) << cmd << "\n" << out;
+  return out;
 }
 
 inline std::vector<std::string> folder_entries(const std::filesystem::path& dir) {

@@ -1,5 +1,9 @@
 // Hand-written files of each format (as other tools write them), and what each kind of damage must give.
+#include <zlib.h>
+
+#include <algorithm>
 #include <chrono>
+#include <functional>
 #include <random>
 
 #include "io_hex/io_hex_support.h"
@@ -128,10 +132,12 @@ const Damage kDamage[] = {
     {"vtu", "garbage number", "1 1 1 0 1 1", "1 1 1 0 1 x", ErrorKind::Garbage, -1},
     {"vtu", "index out of range", "5 6 7</", "5 6 8</", ErrorKind::Garbage, 0},
     {"vtu", "nan coordinate", "0 0 1 1 0 1", "0 0 1 1 nan 1", ErrorKind::NonFinite, 5},
-    {"vtu", "compressed", "byte_order=\"LittleEndian\"", "byte_order=\"LittleEndian\" compressor=\"vtkZLibDataCompressor\"",
+    {"vtu", "lz4", "byte_order=\"LittleEndian\"", "byte_order=\"LittleEndian\" compressor=\"vtkLZ4DataCompressor\"",
+     ErrorKind::UnsupportedFormat, -1},
+    {"vtu", "lzma", "byte_order=\"LittleEndian\"", "byte_order=\"LittleEndian\" compressor=\"vtkLZMADataCompressor\"",
      ErrorKind::UnsupportedFormat, -1},
     {"vtu", "tetra cell", ">12<", ">10<", ErrorKind::Garbage, 0},
-    {"vtu", "appended", "format=\"ascii\">8<", "format=\"appended\" offset=\"0\">8<", ErrorKind::UnsupportedFormat, -1},
+    {"vtu", "appended without AppendedData", "format=\"ascii\">8<", "format=\"appended\" offset=\"0\">8<", ErrorKind::Garbage, -1},
     {"vtu", "wrong count", "NumberOfPoints=\"8\"", "NumberOfPoints=\"9\"", ErrorKind::Truncated, -1},
     // Gmsh 4.1
     {"msh41", "truncated", "$Nodes\n1 8 10 17\n3 2 0 8\n10\n11\n", nullptr, ErrorKind::Truncated, -1},
@@ -286,6 +292,178 @@ TEST(HexReadFuzz, WrittenFiles) {
 
 TEST(HexReadFuzz, HandWrittenFiles) {
   for (const Sample& s : kSamples) fuzz(std::string("sample-") + s.name, s.ext, s.text);
+}
+
+// ---- zlib-compressed VTU (vtkZLibDataCompressor), built here block by block as VTK writes it ----
+
+std::string base64(const std::string& bytes) {
+  static const char* kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (size_t i = 0; i < bytes.size(); i += 3) {
+    uint32_t b = uint32_t(uint8_t(bytes[i])) << 16;
+    if (i + 1 < bytes.size()) b |= uint32_t(uint8_t(bytes[i + 1])) << 8;
+    if (i + 2 < bytes.size()) b |= uint8_t(bytes[i + 2]);
+    out += kAlphabet[b >> 18 & 63];
+    out += kAlphabet[b >> 12 & 63];
+    out += i + 1 < bytes.size() ? kAlphabet[b >> 6 & 63] : '=';
+    out += i + 2 < bytes.size() ? kAlphabet[b & 63] : '=';
+  }
+  return out;
+}
+
+template <class T>
+std::string bytes_of(const std::vector<T>& v) {
+  return std::string(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+}
+
+// One array as vtkZLibDataCompressor lays it out: header [blocks, block size, last size, csize...] and the blocks.
+struct ZArray {
+  std::vector<uint64_t> header;
+  std::vector<std::string> blocks;
+  std::string header_bytes(int width) const {
+    std::string out;
+    for (uint64_t h : header) out.append(reinterpret_cast<const char*>(&h), size_t(width));  // little-endian host
+    return out;
+  }
+  std::string block_bytes() const {
+    std::string out;
+    for (const auto& b : blocks) out += b;
+    return out;
+  }
+};
+
+// `full_last_as_zero`: VTK writes 0 as the last block size when the last block is full; meshio writes its size.
+ZArray zlib_array(const std::string& data, size_t block, bool full_last_as_zero = true) {
+  ZArray a;
+  const size_t n = (data.size() + block - 1) / block;
+  const size_t last = data.size() - (n ? (n - 1) * block : 0);
+  a.header = {n, block, full_last_as_zero && last == block ? 0 : last};
+  for (size_t b = 0; b < n; ++b) {
+    const std::string in = data.substr(b * block, block);
+    uLongf size = compressBound(uLong(in.size()));
+    std::string out(size, '\0');
+    compress2(reinterpret_cast<Bytef*>(out.data()), &size, reinterpret_cast<const Bytef*>(in.data()), uLong(in.size()), 6);
+    out.resize(size);
+    a.header.push_back(out.size());
+    a.blocks.push_back(out);
+  }
+  return a;
+}
+
+enum class ZMode { Inline, Appended, AppendedBase64 };
+
+// The unit cube hex with region 2; `damage` may edit the points array (192 bytes in 64-byte blocks: 3 blocks).
+std::string compressed_vtu(ZMode mode, int width, const std::function<void(ZArray&)>& damage = {},
+                           bool full_last_as_zero = true) {
+  const std::vector<double> points = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1};
+  struct Named { const char* parent; const char* name; const char* type; int ncomp; ZArray z; };
+  std::vector<Named> arrays = {
+      {"Points", "Points", "Float64", 3, zlib_array(bytes_of(points), 64, full_last_as_zero)},
+      {"Cells", "connectivity", "Int64", 1, zlib_array(bytes_of(std::vector<int64_t>{0, 1, 2, 3, 4, 5, 6, 7}), 32768)},
+      {"Cells", "offsets", "Int64", 1, zlib_array(bytes_of(std::vector<int64_t>{8}), 32768)},
+      {"Cells", "types", "UInt8", 1, zlib_array(std::string(1, char(12)), 32768)},
+      {"CellData", "region", "Int32", 1, zlib_array(bytes_of(std::vector<int32_t>{2}), 32768)}};
+  if (damage) damage(arrays[0].z);
+  std::string xml = "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+                    "header_type=\"" + std::string(width == 8 ? "UInt64" : "UInt32") +
+                    "\" compressor=\"vtkZLibDataCompressor\">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\"8\" NumberOfCells=\"1\">\n";
+  std::string appended;
+  const char* open = "";
+  for (const Named& a : arrays) {
+    if (std::string(open) != a.parent) {
+      if (*open) xml += "</" + std::string(open) + ">\n";
+      open = a.parent;
+      xml += "<" + std::string(open) + ">\n";
+    }
+    xml += "<DataArray type=\"" + std::string(a.type) + "\" Name=\"" + a.name + "\" NumberOfComponents=\"" +
+           std::to_string(a.ncomp) + "\" format=\"";
+    if (mode == ZMode::Inline) {
+      xml += "binary\">\n" + base64(a.z.header_bytes(width)) + base64(a.z.block_bytes()) + "\n</DataArray>\n";
+    } else {
+      xml += "appended\" offset=\"" + std::to_string(appended.size()) + "\"/>\n";
+      appended += mode == ZMode::Appended ? a.z.header_bytes(width) + a.z.block_bytes()
+                                          : base64(a.z.header_bytes(width)) + base64(a.z.block_bytes());
+    }
+  }
+  xml += "</" + std::string(open) + ">\n</Piece>\n</UnstructuredGrid>\n";
+  if (mode != ZMode::Inline)
+    xml += "<AppendedData encoding=\"" + std::string(mode == ZMode::Appended ? "raw" : "base64") + "\">\n_" + appended +
+           "\n</AppendedData>\n";
+  return xml + "</VTKFile>\n";
+}
+
+const std::pair<ZMode, const char*> kZModes[] = {
+    {ZMode::Inline, "inline"}, {ZMode::Appended, "appended raw"}, {ZMode::AppendedBase64, "appended base64"}};
+
+TEST(HexReadCompressed, HandBuiltFilesRead) {
+  int i = 0;
+  for (const auto& [mode, label] : kZModes)
+    for (int width : {4, 8})
+      for (bool zero_last : {true, false}) {
+        const std::string what = std::string(label) + " UInt" + std::to_string(8 * width) + (zero_last ? " last=0" : "");
+        HexMesh m = read_hex_mesh(write_sample("zlib-" + std::to_string(i++), "vtu", compressed_vtu(mode, width, {}, zero_last)));
+        ASSERT_EQ(m.hexes.size(), 1u) << what;
+        EXPECT_EQ(m.hexes[0], (Hex{0, 1, 2, 3, 4, 5, 6, 7})) << what;
+        EXPECT_EQ(m.vertices[6], (Vec3{1, 1, 1})) << what;
+        EXPECT_EQ(m.vertices[7], (Vec3{0, 1, 1})) << what;
+        EXPECT_EQ(m.region, std::vector<int32_t>{2}) << what;
+      }
+}
+
+struct ZDamage {
+  const char* what;
+  std::function<void(ZArray&)> edit;
+  ErrorKind kind;
+};
+
+const ZDamage kZDamage[] = {
+    {"last block cut short", [](ZArray& z) { z.blocks[2].resize(z.blocks[2].size() - 3); }, ErrorKind::Truncated},
+    {"compressed size says more than there is", [](ZArray& z) { z.header[3 + 2] += 1000; }, ErrorKind::Truncated},
+    {"compressed size cuts the stream", [](ZArray& z) { z.header[3 + 1] -= 3; }, ErrorKind::Truncated},
+    {"bytes after a block's stream", [](ZArray& z) { z.blocks[0] += "xy"; z.header[3] += 2; }, ErrorKind::Garbage},
+    {"block size too small", [](ZArray& z) { z.header[1] = 60; }, ErrorKind::Garbage},
+    {"block size too large", [](ZArray& z) { z.header[1] = 70; }, ErrorKind::Garbage},
+    {"last block larger than a block", [](ZArray& z) { z.header[2] = 65; }, ErrorKind::Garbage},
+    {"block size zero", [](ZArray& z) { z.header[1] = 0; }, ErrorKind::Garbage},
+    {"block count beyond the file", [](ZArray& z) { z.header[0] = 0xffffffffu; }, ErrorKind::Truncated},
+    {"no blocks", [](ZArray& z) { z.header = {0, 64, 0}; z.blocks.clear(); }, ErrorKind::Garbage},
+    {"block claims 2 GiB", [](ZArray& z) { z.header[1] = uint64_t(1) << 31; z.header[2] = 0; }, ErrorKind::Garbage},
+    {"bad zlib stream", [](ZArray& z) { for (size_t k = 2; k < z.blocks[1].size(); ++k) z.blocks[1][k] ^= char(0x5a); },
+     ErrorKind::Garbage},
+    {"bad zlib header", [](ZArray& z) { z.blocks[0][0] = 0x00; }, ErrorKind::Garbage},
+    {"bad checksum", [](ZArray& z) { z.blocks[2].back() ^= char(1); }, ErrorKind::Garbage},
+};
+
+TEST(HexReadCompressed, DamageGivesTheNamedError) {
+  int i = 0;
+  for (const auto& [mode, label] : kZModes)
+    for (int width : {4, 8})
+      for (const ZDamage& d : kZDamage) {
+        const std::string what = std::string(label) + " UInt" + std::to_string(8 * width) + ": " + d.what;
+        const std::string path = write_sample("zlib-damage-" + std::to_string(i++), "vtu", compressed_vtu(mode, width, d.edit));
+        Error e = expect_error(d.kind, [&] { read_hex_mesh(path); }, what);
+        EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << what << ": message does not name the file: " << e.what();
+        EXPECT_NE(std::string(e.what()).find("Points"), std::string::npos) << what << ": message does not name the array: " << e.what();
+      }
+}
+
+TEST(HexReadCompressed, CutFilesAreTruncated) {
+  for (const auto& [mode, label] : kZModes) {
+    const std::string text = compressed_vtu(mode, 8);
+    for (size_t keep : {text.size() / 2, text.size() * 3 / 4, text.size() - 30}) {
+      const std::string path = write_sample("zlib-cut", "vtu", text.substr(0, keep));
+      expect_error(ErrorKind::Truncated, [&] { read_hex_mesh(path); }, std::string(label) + " cut at " + std::to_string(keep));
+    }
+  }
+}
+
+TEST(HexReadFuzz, CompressedFiles) {
+  for (const auto& [mode, label] : kZModes)
+    for (int width : {4, 8}) {
+      std::string name = std::string("zlib-") + label + "-" + std::to_string(width);
+      std::replace(name.begin(), name.end(), ' ', '-');
+      fuzz(name, "vtu", compressed_vtu(mode, width));
+    }
 }
 
 }  // namespace

@@ -10,30 +10,7 @@
 namespace hexref::testing {
 namespace {
 
-constexpr const char* kPython = "/usr/bin/python3";
-
-bool have_meshio() {
-  static const bool ok = std::system((std::string(kPython) + " -c 'import meshio' >/dev/null 2>&1").c_str()) == 0;
-  return ok;
-}
-
-// Runs a python script with arguments; returns stdout+stderr, fails the test on a non-zero exit.
-std::string run_python(const std::filesystem::path& dir, const std::string& script, const std::vector<std::string>& args) {
-  std::filesystem::path file = dir / "script.py";
-  write_text(file, script);
-  std::string cmd = std::string(kPython) + " '" + file.string() + "'";
-  for (const auto& a : args) cmd += " '" + a + "'";
-  cmd += " 2>&1";
-  std::string out;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) return out;
-  char buf[4096];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
-  int status = ::pclose(pipe);
-  EXPECT_EQ(status, 0) << cmd << "\n" << out;
-  return out;
-}
+bool have_meshio() { return have_python_module("meshio"); }
 
 const char* kDescribe = R"(
 import sys, json, warnings
@@ -121,6 +98,12 @@ elif fmt == "vtu-binary":
     meshio.write(sys.argv[2], m, file_format="vtu", binary=True, compression=None)
 elif fmt == "vtu-zlib":
     meshio.write(sys.argv[2], m, file_format="vtu", binary=True, compression="zlib")
+elif fmt == "vtu-default":
+    meshio.write(sys.argv[2], m)  # binary, zlib, UInt32 headers (meshio's defaults)
+elif fmt == "vtu-zlib64":
+    meshio.write(sys.argv[2], m, file_format="vtu", binary=True, compression="zlib", header_type="UInt64")
+elif fmt == "vtu-lzma":
+    meshio.write(sys.argv[2], m, file_format="vtu", binary=True, compression="lzma")
 elif fmt == "vtu-binary32":
     meshio.write(sys.argv[2], m, file_format="vtu", binary=True, compression=None, header_type="UInt32")
 elif fmt in ("abaqus", "medit"):
@@ -144,7 +127,8 @@ TEST(HexIoMeshio, HexrefReadsWhatMeshioWrites) {
     const char* fmt;
   };
   for (const Conv& c : {Conv{"vtu", "a.vtu", "vtu-ascii"}, Conv{"vtu", "b.vtu", "vtu-binary"},
-                        Conv{"vtu", "c.vtu", "vtu-binary32"}, Conv{"vtu", "l.vtk", "vtk"}, Conv{"vtu", "a.inp", "abaqus"},
+                        Conv{"vtu", "c.vtu", "vtu-binary32"}, Conv{"vtu", "d.vtu", "vtu-default"},
+                        Conv{"vtu", "z.vtu", "vtu-zlib"}, Conv{"vtu", "z64.vtu", "vtu-zlib64"}, Conv{"vtu", "l.vtk", "vtk"}, Conv{"vtu", "a.inp", "abaqus"},
                         Conv{"vtu", "a.mesh", "medit"}, Conv{"msh", "g22.msh", "gmsh22"}, Conv{"msh", "g41.msh", "gmsh"}}) {
     SCOPED_TRACE(c.out);
     std::string out = (dir / c.out).string();
@@ -177,10 +161,11 @@ TEST(HexIoMeshio, HexrefReadsWhatMeshioWrites) {
       EXPECT_EQ(a, b) << "regions from physical groups";
     }
   }
-  // meshio's default (zlib) is refused with a clear error, not misread.
-  std::string z = (dir / "z.vtu").string();
-  run_python(dir, kConvert, {vtu, z, "vtu-zlib"});
-  expect_error(ErrorKind::UnsupportedFormat, [&] { read_hex_mesh(z); }, "zlib vtu");
+  // LZMA (meshio's other compressor) is refused by name, not misread.
+  std::string lzma = (dir / "lzma.vtu").string();
+  run_python(dir, kConvert, {vtu, lzma, "vtu-lzma"});
+  Error e = expect_error(ErrorKind::UnsupportedFormat, [&] { read_hex_mesh(lzma); }, "lzma vtu");
+  EXPECT_NE(std::string(e.what()).find("vtkLZMADataCompressor"), std::string::npos) << e.what();
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "scaffold/exact_geometry.h"
+#include "exact/rational_geometry.h"
 
 #include <gtest/gtest.h>
 

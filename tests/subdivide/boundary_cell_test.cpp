@@ -3,10 +3,12 @@
 // unit cube gives positive hexes whose volumes sum to the cube's.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <random>
 #include <set>
 
+#include "exact/compare_products.h"
 #include "exact/predicates.h"
 #include "quality/hex_volume.h"
 #include "subdivide/boundary_cell.h"
@@ -152,10 +154,14 @@ TEST(BoundaryCell, FaceDeciderJoinsTheDominantPair) {
 }
 
 TEST(BoundaryCell, CompareProductsIsExact) {
-  EXPECT_EQ(compare_products(0.1, 0.3, 0.3, 0.1), 0);
-  EXPECT_EQ(compare_products(3, 5, 5, 3), 0);
-  EXPECT_EQ(compare_products(1 + 0x1p-52, 1, 1, 1), 1);
-  EXPECT_EQ(compare_products(-2, 3, 2, 3), 0);
+  using exact::compare_abs_products;
+  EXPECT_EQ(compare_abs_products(0.1, 0.3, 0.3, 0.1), Sign::Zero);
+  EXPECT_EQ(compare_abs_products(3, 5, 5, 3), Sign::Zero);
+  EXPECT_EQ(compare_abs_products(1 + 0x1p-52, 1, 1, 1), Sign::Positive);
+  EXPECT_EQ(compare_abs_products(1, 1, 1 + 0x1p-52, 1), Sign::Negative);
+  EXPECT_EQ(compare_abs_products(-2, 3, 2, 3), Sign::Zero);
+  EXPECT_EQ(compare_abs_products(1e300, 1e300, 1e300, std::nextafter(1e300, 2e300)), Sign::Negative);  // both overflow
+  EXPECT_EQ(compare_abs_products(0x1p-1074, 0.75, 0x1p-1074, 1), Sign::Negative);  // both round to the least subnormal
 }
 
 }  // namespace

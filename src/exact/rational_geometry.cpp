@@ -1,7 +1,8 @@
-#include "scaffold/exact_geometry.h"
+#include "exact/rational_geometry.h"
 
 #include <cmath>
 #include <map>
+#include <optional>
 #include <utility>
 
 #include "core/error.h"
@@ -36,8 +37,8 @@ bool lex_less(const QPoint& a, const QPoint& b) {
   if (a.y != b.y) return a.y < b.y;
   return a.z < b.z;
 }
-int sign_of(const mpq_class& v) { return sgn(v) > 0 ? 1 : (sgn(v) < 0 ? -1 : 0); }
-int orient(const QPoint& a, const QPoint& b, const QPoint& c, const QPoint& d) {
+Sign sign_of(const mpq_class& v) { return sign_of_int(sgn(v)); }
+Sign orient(const QPoint& a, const QPoint& b, const QPoint& c, const QPoint& d) {
   return sign_of(dot(b - a, cross(c - a, d - a)));
 }
 QPoint vertex_average(const std::vector<QPoint>& points) {
@@ -77,10 +78,10 @@ ConvexPolytope box_polytope(const Box3& b) {
 
 namespace {
 
-// -1 / +1 when every point is certainly strictly inside / outside the plane by a double evaluation with a margin
-// far above its rounding (each rational rounds with relative error 2^-53; the sum of 4 terms loses a few more
-// ulps), 0 when not certain either way.
-int certain_side_of_all(const std::vector<QPoint>& points, const QPlane& plane) {
+// Negative / Positive when every point is certainly strictly inside / outside the plane by a double evaluation with
+// a margin far above its rounding (each rational rounds with relative error 2^-53; the sum of 4 terms loses a few
+// more ulps); nothing when not certain either way (the exact signs decide then).
+std::optional<Sign> certain_side_of_all(const std::vector<QPoint>& points, const QPlane& plane) {
   const double nx = plane.n.x.get_d(), ny = plane.n.y.get_d(), nz = plane.n.z.get_d(), d = plane.d.get_d();
   bool all_in = true, all_out = true;
   for (const QPoint& p : points) {
@@ -89,27 +90,29 @@ int certain_side_of_all(const std::vector<QPoint>& points, const QPlane& plane) 
     const double margin = 1e-12 * (std::fabs(nx * x) + std::fabs(ny * y) + std::fabs(nz * z) + std::fabs(d)) + 1e-300;
     all_in &= v < -margin;
     all_out &= v > margin;
-    if (!all_in && !all_out) return 0;
+    if (!all_in && !all_out) return std::nullopt;
   }
-  return all_in ? -1 : (all_out ? 1 : 0);
+  if (all_in) return Sign::Negative;
+  if (all_out) return Sign::Positive;
+  return std::nullopt;
 }
 
 }  // namespace
 
 void clip(ConvexPolytope& poly, const QPlane& plane, int32_t label) {
-  const int certain = certain_side_of_all(poly.vertices, plane);
-  if (certain < 0) return;
-  if (certain > 0) {
+  const std::optional<Sign> certain = certain_side_of_all(poly.vertices, plane);
+  if (certain == Sign::Negative) return;
+  if (certain == Sign::Positive) {
     poly = {};
     return;
   }
   const size_t nv = poly.vertices.size();
-  std::vector<int> side(nv);
+  std::vector<Sign> side(nv);
   bool any_in = false, any_out = false;
   for (size_t i = 0; i < nv; ++i) {
     side[i] = sign_of(plane.value(poly.vertices[i]));
-    any_in |= side[i] < 0;
-    any_out |= side[i] > 0;
+    any_in |= side[i] == Sign::Negative;
+    any_out |= side[i] == Sign::Positive;
   }
   if (!any_out) return;
   if (!any_in) {
@@ -143,8 +146,8 @@ void clip(ConvexPolytope& poly, const QPlane& plane, int32_t label) {
     std::vector<bool> loop_on;
     for (size_t i = 0; i < face.loop.size(); ++i) {
       const uint32_t u = face.loop[i], w = face.loop[(i + 1) % face.loop.size()];
-      if (side[u] <= 0) loop.push_back(keep(u)), loop_on.push_back(side[u] == 0);
-      if (side[u] * side[w] < 0) loop.push_back(cross_point(u, w)), loop_on.push_back(true);
+      if (side[u] != Sign::Positive) loop.push_back(keep(u)), loop_on.push_back(side[u] == Sign::Zero);
+      if (side[u] * side[w] == Sign::Negative) loop.push_back(cross_point(u, w)), loop_on.push_back(true);
     }
     size_t on_count = 0;
     for (bool b : loop_on) on_count += b;
@@ -199,20 +202,20 @@ mpq_class volume(const ConvexPolytope& poly) {
 }
 
 std::vector<QPoint> clip_polygon(const std::vector<QPoint>& polygon, const QPlane& plane) {
-  const int certain = certain_side_of_all(polygon, plane);
-  if (certain < 0) return polygon;
-  if (certain > 0) return {};
+  const std::optional<Sign> certain = certain_side_of_all(polygon, plane);
+  if (certain == Sign::Negative) return polygon;
+  if (certain == Sign::Positive) return {};
   std::vector<mpq_class> value;
   value.reserve(polygon.size());
   bool any_out = false;
-  for (const QPoint& p : polygon) value.push_back(plane.value(p)), any_out |= sgn(value.back()) > 0;
+  for (const QPoint& p : polygon) value.push_back(plane.value(p)), any_out |= sign_of(value.back()) == Sign::Positive;
   if (!any_out) return polygon;
   std::vector<QPoint> out;
   for (size_t i = 0; i < polygon.size(); ++i) {
     const size_t j = (i + 1) % polygon.size();
-    const int si = sgn(value[i]), sj = sgn(value[j]);
-    if (si <= 0) out.push_back(polygon[i]);
-    if ((si < 0 && sj > 0) || (si > 0 && sj < 0)) {
+    const Sign si = sign_of(value[i]), sj = sign_of(value[j]);
+    if (si != Sign::Positive) out.push_back(polygon[i]);
+    if (si * sj == Sign::Negative) {
       const mpq_class t = value[i] / (value[i] - value[j]);
       out.push_back(polygon[i] + t * (polygon[j] - polygon[i]));
     }

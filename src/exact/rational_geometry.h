@@ -1,16 +1,18 @@
 // Exact rational geometry for the Voronoi scaffold: points, planes, convex polytopes clipped by half-spaces,
-// convex polygons clipped the same way (paper 3.1-3.2, spec/scaffold.md).
+// convex polygons clipped the same way (paper 3.1-3.2, spec/scaffold.md). It lives with the other exact decisions;
+// its namespace stays hexref::scaffold, its one client, which names QPoint and the rest unqualified.
 //
 // Arithmetic: exact, GMP rationals (mpq_class). Doubles enter exactly (every double is a rational). Clipping first
 // tries a double filter that only answers when every point is on one side by a margin (1e-12 relative) far above
-// its rounding; otherwise the signs are exact. to_double() is used for output, for conservative bounding boxes
-// and that filter, never alone for a decision.
+// its rounding; otherwise the signs are exact. Every sign (sign_of, orient, the clipping sides) is the project's
+// Sign. to_double() is used for output, for conservative bounding boxes and that filter, never alone for a decision.
 #pragma once
 #include <gmpxx.h>
 
 #include <cstdint>
 #include <vector>
 
+#include "core/sign.h"
 #include "core/vec3.h"
 
 namespace hexref::scaffold {
@@ -28,9 +30,9 @@ mpq_class dot(const QPoint& a, const QPoint& b);
 QPoint cross(const QPoint& a, const QPoint& b);
 bool operator==(const QPoint& a, const QPoint& b);
 bool lex_less(const QPoint& a, const QPoint& b);
-int sign_of(const mpq_class& v);  // -1, 0, +1
+Sign sign_of(const mpq_class& v);
 // Sign of det[b-a, c-a, d-a] (exact); the vertex average of a list of points.
-int orient(const QPoint& a, const QPoint& b, const QPoint& c, const QPoint& d);
+Sign orient(const QPoint& a, const QPoint& b, const QPoint& c, const QPoint& d);
 QPoint vertex_average(const std::vector<QPoint>& points);
 
 // The closed half-space n.x <= d. value(p) = n.p - d: negative inside, zero on the plane.
