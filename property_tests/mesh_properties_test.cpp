@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numeric>
+#include <random>
 
 #include "core/error.h"
 #include "input/load_input.h"
@@ -143,6 +145,43 @@ RC_GTEST_PROP(MeshProperties, TriangleOrderAndNormalDirectionDoNotMatter, ()) {
   RC_ASSERT(same_hexes);
   RC_ASSERT(same_regions);
   const bool same_vertices = a.result.mesh.vertices == b.result.mesh.vertices;
+  RC_ASSERT(same_vertices);
+}
+
+// The same oriented surfaces written differently (spec/input.md, Orientation independence): each triangle's
+// corners rotated at random, some or all triangles reversed as (a, b, c) -> (c, b, a) (the repair swaps the
+// last two corners, so it gives back a rotation), the triangles shuffled (the first kept first: components are
+// numbered by their first triangle) and the vertices renumbered. The mesh is identical bit for bit.
+RC_GTEST_PROP(MeshProperties, CornerOrderFlipsAndNumberingDoNotMatter, ()) {
+  Scene scene = *gen_valid();
+  scene.levels = 3;
+  const Meshed a = mesh_scene(scene, CheckLevel::Cheap);
+  const bool inward = *rc::gen::arbitrary<bool>();
+  Scene changed = scene;
+  for (auto& s : changed.shapes) {
+    SurfaceMesh& m = s.mesh;
+    for (Tri& t : m.triangles) {
+      std::rotate(t.begin(), t.begin() + *rc::gen::inRange(0, 3), t.end());
+      if (inward || *rc::gen::inRange(0, 3) == 0) std::swap(t[0], t[2]);
+    }
+    std::mt19937 rng(*rc::gen::arbitrary<uint32_t>());
+    std::shuffle(m.triangles.begin() + 1, m.triangles.end(), rng);
+    std::vector<uint32_t> to(m.vertices.size());
+    std::iota(to.begin(), to.end(), 0u);
+    std::shuffle(to.begin(), to.end(), rng);
+    std::vector<Vec3> v(m.vertices.size());
+    for (size_t i = 0; i < to.size(); ++i) v[to[i]] = m.vertices[i];
+    m.vertices = v;
+    for (Tri& t : m.triangles)
+      for (uint32_t& k : t) k = to[k];
+  }
+  RC_TAG(inward ? "all inward" : "a third flipped");
+  const Meshed b = mesh_scene(changed, CheckLevel::Cheap, &a.result.domain);
+  const bool same_hexes = a.result.mesh.hexes == b.result.mesh.hexes;
+  const bool same_regions = a.result.mesh.region == b.result.mesh.region;
+  const bool same_vertices = a.result.mesh.vertices == b.result.mesh.vertices;
+  RC_ASSERT(same_hexes);
+  RC_ASSERT(same_regions);
   RC_ASSERT(same_vertices);
 }
 

@@ -3,6 +3,8 @@
 #include <gmpxx.h>
 
 #include <algorithm>
+#include <array>
+#include <utility>
 #include <cmath>
 
 #include "exact/filtered_number.h"
@@ -114,7 +116,18 @@ Vec3 closest_point_on_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
   return a + t * ab;
 }
 
-Vec3 closest_point(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+namespace {
+// The corners in lexicographic order: the unsigned distance and closest point do not depend on the
+// orientation, so evaluating them on this one ordering gives the same bits for every order of the corners.
+std::array<Vec3, 3> sorted_corners(const Vec3& a, const Vec3& b, const Vec3& c) {
+  std::array<Vec3, 3> v = {a, b, c};
+  if (lex_less(v[1], v[0])) std::swap(v[0], v[1]);
+  if (lex_less(v[2], v[1])) std::swap(v[1], v[2]);
+  if (lex_less(v[1], v[0])) std::swap(v[0], v[1]);
+  return v;
+}
+
+Vec3 closest_point_sorted(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
   // Interior: the plane projection when it falls inside (signs of the sub-triangle normals along n);
   // otherwise the nearest of the three edges. Each candidate is a point of the triangle, so rounding can
   // only cost accuracy near region borders, never pick a far point; degenerate triangles fall to the edges.
@@ -131,6 +144,12 @@ Vec3 closest_point(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
     if (dot(p - q[i], p - q[i]) < dot(p - q[k], p - q[k])) k = i;
   return q[k];
 }
+}  // namespace
+
+Vec3 closest_point(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const std::array<Vec3, 3> v = sorted_corners(a, b, c);
+  return closest_point_sorted(p, v[0], v[1], v[2]);
+}
 
 namespace {
 // Distances from the formulas |n.(p-a)|^2/|n|^2 and |(p-x)xe|^2/|e|^2 rather than from a constructed
@@ -146,7 +165,9 @@ double segment_squared_distance(const Vec3& p, const Vec3& x, const Vec3& y) {
 }
 }  // namespace
 
-double squared_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+double squared_distance(const Vec3& p, const Vec3& x, const Vec3& y, const Vec3& z) {
+  const std::array<Vec3, 3> v = sorted_corners(x, y, z);
+  const Vec3 &a = v[0], &b = v[1], &c = v[2];
   const Vec3 n = cross(b - a, c - a);
   const double nn = dot(n, n);
   if (nn > 0 && std::isfinite(nn)) {

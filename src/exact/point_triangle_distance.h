@@ -20,7 +20,9 @@ namespace hexref::exact {
 // irrelevant).
 Sign compare_squared_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, double w);
 
-// Floating-point squared distance and closest point (robust for degenerate triangles).
+// Floating-point squared distance and closest point (robust for degenerate triangles). Both are evaluated on
+// the corners in lexicographic order, so they give the same bits for any order of a, b, c (a rotated or
+// reversed triangle included: spec/input.md, Orientation independence).
 double squared_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
 Vec3 closest_point(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
 // Floating-point closest point of the segment [a, b] (a when the segment is degenerate).

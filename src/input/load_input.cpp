@@ -15,6 +15,7 @@ LoadedInput prepare_objects(std::vector<std::pair<std::string, SurfaceMesh>> fil
   validate_structure(in.objects, in.validation);
   validate_intersections(in.objects, in.validation);
   const std::vector<OrientationReport> orientation = orient_objects(in.objects);
+  for (SurfaceObject& o : in.objects) canonicalise(o);
   for (size_t i = 0; i < in.objects.size(); ++i) {
     in.info.push_back({compute_topology(in.objects[i].mesh), orientation[i]});
     in.triangles_flipped_for_consistency += orientation[i].triangles_flipped_for_consistency;

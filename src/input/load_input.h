@@ -1,5 +1,5 @@
 // Paper steps S2-S7 end to end, for surfaces already read from files:
-//   components -> validate_structure -> validate_intersections -> orient -> topology.
+//   components -> validate_structure -> validate_intersections -> orient -> canonical form -> topology.
 // Intersections are validated BEFORE orientation because orientation's nesting depth and global sign
 // assume disjoint embedded surfaces (validate_intersections orients its own copies consistently).
 // Arithmetic: see the headers of the steps; every decision is exact.

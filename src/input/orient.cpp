@@ -1,7 +1,9 @@
 #include "input/orient.h"
 
+#include <algorithm>
 #include <array>
 #include <deque>
+#include <numeric>
 #include <string>
 #include <utility>
 
@@ -136,6 +138,59 @@ std::vector<OrientationReport> orient_objects(std::vector<SurfaceObject>& object
     reports[i].signed_volume = volume.get_d();
   }
   return reports;
+}
+
+namespace {
+
+void rotate_smallest_first(const std::vector<Vec3>& vertices, Tri& t) {
+  int first = 0;
+  for (int k = 1; k < 3; ++k)
+    if (lex_less(vertices[t[k]], vertices[t[first]])) first = k;
+  std::rotate(t.begin(), t.begin() + first, t.end());
+}
+
+bool corners_less(const std::vector<Vec3>& vertices, const Tri& a, const Tri& b) {
+  for (int k = 0; k < 3; ++k) {
+    if (lex_less(vertices[a[k]], vertices[b[k]])) return true;
+    if (lex_less(vertices[b[k]], vertices[a[k]])) return false;
+  }
+  return false;
+}
+
+}  // namespace
+
+void canonicalise(SurfaceObject& o) {
+  SurfaceMesh& m = o.mesh;
+  for (Tri& t : m.triangles) rotate_smallest_first(m.vertices, t);
+  std::vector<uint32_t> order(m.triangles.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](uint32_t a, uint32_t b) { return corners_less(m.vertices, m.triangles[a], m.triangles[b]); });
+  constexpr uint32_t kNone = UINT32_MAX;
+  std::vector<uint32_t> renumber(m.vertices.size(), kNone);
+  SurfaceMesh out;
+  std::vector<int64_t> source_triangle, source_vertex;
+  for (uint32_t t : order) {
+    Tri tri = m.triangles[t];
+    for (uint32_t& v : tri) {
+      if (renumber[v] == kNone) {
+        renumber[v] = static_cast<uint32_t>(out.vertices.size());
+        out.vertices.push_back(m.vertices[v]);
+        if (!o.source_vertex.empty()) source_vertex.push_back(o.source_vertex[v]);
+      }
+      v = renumber[v];
+    }
+    out.triangles.push_back(tri);
+    if (!o.source_triangle.empty()) source_triangle.push_back(o.source_triangle[t]);
+  }
+  for (uint32_t v = 0; v < m.vertices.size(); ++v)  // unused vertices (none in a component) stay, last
+    if (renumber[v] == kNone) {
+      out.vertices.push_back(m.vertices[v]);
+      if (!o.source_vertex.empty()) source_vertex.push_back(o.source_vertex[v]);
+    }
+  m = std::move(out);
+  o.source_triangle = std::move(source_triangle);
+  o.source_vertex = std::move(source_vertex);
 }
 
 }  // namespace hexref

@@ -43,4 +43,15 @@ std::vector<int> nesting_depths(const std::vector<SurfaceObject>& objects);
 // if a signed volume is exactly zero (impossible for a valid embedded closed surface).
 std::vector<OrientationReport> orient_objects(std::vector<SurfaceObject>& objects);
 
+// Step (d), after orientation: the object in a canonical form that depends only on its oriented geometry.
+// Each triangle's corners are rotated so that the lexicographically smallest position comes first
+// (orientation kept), the triangles are sorted by their corner positions, and the vertices are renumbered in
+// order of first use (source_triangle and source_vertex follow). A repaired object then has the same
+// triangles, corner sequences and vertex numbers as the original whatever the input's starting corners, flips,
+// triangle order and vertex order, so every later floating-point computation (cut points, normals,
+// centroids, the scaffold's samples) gives the same bits (spec/input.md, Orientation independence).
+// Ties (impossible after validation: coincident corners are degenerate, duplicate faces non-manifold) keep
+// the input order.
+void canonicalise(SurfaceObject& object);
+
 }  // namespace hexref

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "octree/triangle_octree.h"
 
@@ -29,8 +30,13 @@ bool boxes_meet(const Box3& a, const Box3& b) {
   return true;
 }
 
-// Floating-point segment/triangle intersection parameter (Moller-Trumbore), or NaN.
-double segment_hit(const Vec3& a, const Vec3& b, const Vec3& p0, const Vec3& p1, const Vec3& p2) {
+// Floating-point segment/triangle intersection parameter (Moller-Trumbore), or NaN. The parameter does not
+// depend on the triangle's orientation, so it is evaluated on the corners in lexicographic order: the same
+// bits (and the same hit or miss at an edge) for any order of the corners.
+double segment_hit(const Vec3& a, const Vec3& b, Vec3 p0, Vec3 p1, Vec3 p2) {
+  if (lex_less(p1, p0)) std::swap(p0, p1);
+  if (lex_less(p2, p1)) std::swap(p1, p2);
+  if (lex_less(p1, p0)) std::swap(p0, p1);
   const Vec3 d = b - a, e1 = p1 - p0, e2 = p2 - p0;
   const Vec3 h = cross(d, e2);
   const double det = dot(e1, h);

@@ -39,7 +39,8 @@ class SurfaceIndex {
   Sign compare_distance(const Vec3& p, double w) const;
   double distance(const Vec3& p) const;  // floating point: to the nearest triangle of any object
   double distance_to_object(int object, const Vec3& p) const;
-  // Parameters t in [0,1] where the segment a + t (b - a) meets object's triangles (floating point), sorted.
+  // Parameters t in [0,1] where the segment a + t (b - a) meets object's triangles (floating point, the same
+  // bits for any order of a triangle's corners), sorted.
   std::vector<double> crossings(int object, const Vec3& a, const Vec3& b) const;
   const TriangleOctree& octree(int object) const { return *octrees_[object]; }
 

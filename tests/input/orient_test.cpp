@@ -2,12 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <numeric>
 #include <random>
 
 #include "core/error.h"
 #include "exact/ray_parity.h"
 #include "exact/signed_volume.h"
 #include "fixtures.h"
+#include "input/load_input.h"
 
 namespace hexref {
 namespace {
@@ -130,6 +133,50 @@ TEST(SignedVolume, DecimalCoordinatesGiveTheIndependentRational) {
   const double ball_volume = 4.0 / 3 * std::acos(-1.0) * 1e-3;  // the inscribed polyhedron is a bit smaller
   EXPECT_GT(signed_volume(ball), 0.85 * ball_volume);
   EXPECT_LT(signed_volume(ball), ball_volume);
+}
+
+// S6 (d): the same oriented surface with its corners rotated, some or all triangles reversed as (c, b, a) (the
+// repair gives back a rotation, not the original sequence), the triangles shuffled and the vertices renumbered
+// comes out of prepare_objects as the same object: same vertex array, same triangles, corner for corner.
+TEST(Orient, CanonicalFormDependsOnlyOnTheOrientedGeometry) {
+  const SurfaceMesh original = fixtures::torus(12, 8, 2, 0.7);
+  const LoadedInput want = prepare_objects({{"t.off", original}});
+  std::mt19937 rng(3);
+  for (int trial = 0; trial < 8; ++trial) {
+    SurfaceMesh m = original;
+    for (Tri& t : m.triangles) {
+      std::rotate(t.begin(), t.begin() + rng() % 3, t.end());
+      if (trial % 2 || rng() % 3 == 0) std::swap(t[0], t[2]);  // odd trials: all inward
+    }
+    std::shuffle(m.triangles.begin(), m.triangles.end(), rng);
+    std::vector<uint32_t> to(m.vertices.size());
+    std::iota(to.begin(), to.end(), 0u);
+    std::shuffle(to.begin(), to.end(), rng);
+    std::vector<Vec3> v(m.vertices.size());
+    for (size_t i = 0; i < to.size(); ++i) v[to[i]] = m.vertices[i];
+    m.vertices = v;
+    for (Tri& t : m.triangles)
+      for (uint32_t& k : t) k = to[k];
+    const LoadedInput got = prepare_objects({{"t.off", m}});
+    ASSERT_EQ(got.objects.size(), 1u);
+    EXPECT_TRUE(got.objects[0].mesh.vertices == want.objects[0].mesh.vertices) << "trial " << trial;
+    EXPECT_EQ(got.objects[0].mesh.triangles, want.objects[0].mesh.triangles) << "trial " << trial;
+    // The file indices follow the renumbering (messages still name the file's elements).
+    for (size_t i = 0; i < got.objects[0].mesh.vertices.size(); ++i)
+      EXPECT_TRUE(m.vertices[got.objects[0].source_vertex[i]] == got.objects[0].mesh.vertices[i]);
+    for (size_t t = 0; t < got.objects[0].mesh.triangles.size(); ++t) {
+      const Tri& in = m.triangles[got.objects[0].source_triangle[t]];
+      const Tri& out = got.objects[0].mesh.triangles[t];
+      for (int k = 0; k < 3; ++k)  // the same corner set (the orientation may have been repaired)
+        EXPECT_TRUE(std::count(in.begin(), in.end(), got.objects[0].source_vertex[out[k]]) == 1);
+    }
+  }
+  // Each triangle starts at its lexicographically smallest corner, and the triangles are sorted.
+  const SurfaceMesh& c = want.objects[0].mesh;
+  for (size_t t = 0; t < c.triangles.size(); ++t) {
+    for (int k = 1; k < 3; ++k) EXPECT_TRUE(lex_less(c.vertices[c.triangles[t][0]], c.vertices[c.triangles[t][k]]));
+    if (t > 0) EXPECT_FALSE(lex_less(c.vertices[c.triangles[t][0]], c.vertices[c.triangles[t - 1][0]]));
+  }
 }
 
 }  // namespace
