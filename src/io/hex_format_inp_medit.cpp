@@ -1,9 +1,59 @@
 // Abaqus/CalculiX .inp and MEDIT .mesh. Both number the hex corners like VTK (C3D8 and MEDIT Hexahedra: face
 // 1-2-3-4, then the opposite face 5-6-7-8 with node i+4 across from node i), so nodes are written as they are.
 #include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <map>
+#include <unordered_map>
 
+#include "core/parallel.h"
+#include "exact/hex_validity.h"
 #include "io/hex_io_detail.h"
+
+namespace hexref {
+
+namespace detail {
+namespace {
+
+struct InpReal {
+  char text[32];
+  size_t size = 0;
+  double value = 0;  // what the text reads back as
+};
+
+InpReal format_inp_real(double v) {
+  if (!std::isfinite(v)) throw Error(ErrorKind::InvariantViolated, "an .inp number must be finite");
+  InpReal r;
+  char* end = r.text + sizeof r.text;
+  auto shortest = std::to_chars(r.text, end, v);
+  r.size = size_t(shortest.ptr - r.text);
+  r.value = v;
+  if (r.size <= kInpRealWidth) return r;  // round-trips by construction
+  // Too long: the most significant digits that fit, in whichever of %g's form and the exponent form fits.
+  auto fits = [&](std::to_chars_result t) {
+    r.size = size_t(t.ptr - r.text);
+    return t.ec == std::errc() && r.size <= kInpRealWidth && parse_double({r.text, r.size}, r.value) && std::isfinite(r.value);
+  };
+  for (int digits = 16; digits >= 1; --digits)
+    if (fits(std::to_chars(r.text, end, v, std::chars_format::general, digits)) ||
+        fits(std::to_chars(r.text, end, v, std::chars_format::scientific, digits - 1)))
+      return r;
+  char shown[32];
+  std::snprintf(shown, sizeof shown, "%.17g", v);
+  throw Error(ErrorKind::InvariantViolated, std::string("the number ") + shown + " does not fit an .inp field");
+}
+
+}  // namespace
+}  // namespace detail
+
+std::string inp_real(double v) {
+  const detail::InpReal r = detail::format_inp_real(v);
+  return std::string(r.text, r.size);
+}
+
+}  // namespace hexref
 
 namespace hexref::detail {
 
@@ -23,15 +73,179 @@ void put_id_list(OutBuffer& out, const std::vector<uint32_t>& hexes) {
   }
 }
 
+void put_inp_real(OutBuffer& out, double v) {
+  const InpReal r = format_inp_real(v);
+  out.put(std::string_view(r.text, r.size));
+}
+
+// The coordinates as the file stores them: what read_inp reads back.
+std::vector<Vec3> written_coordinates(const HexMesh& m) {
+  std::vector<Vec3> w(m.vertices.size());
+  parallel_for(size_t(0), w.size(), [&](size_t i) {
+    for (int k = 0; k < 3; ++k) w[i][k] = format_inp_real(m.vertices[i][k]).value;
+  });
+  return w;
+}
+
+std::array<Vec3, 8> corners(const std::vector<Vec3>& x, const Hex& h) {
+  std::array<Vec3, 8> c;
+  for (int i = 0; i < 8; ++i) c[size_t(i)] = x[h[size_t(i)]];
+  return c;
+}
+
+struct PointHash {
+  size_t operator()(const Vec3& p) const {
+    uint64_t h = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double x = p[k] + 0.0;  // -0 and 0 are one point
+      uint64_t b;
+      std::memcpy(&b, &x, sizeof b);
+      h = (h ^ b) * 0x100000001b3ull;
+    }
+    return size_t(h ^ (h >> 29));
+  }
+};
+
+// Rounding must not break what holds in memory: a hex certified valid stays certified valid on the written
+// coordinates (the exact certificate decides, on those doubles), and distinct vertices stay distinct. Rounding
+// is monotone in each coordinate, so the box faces stay planes; hanging nodes move off their constraint by
+// at most 5e-13 of the largest coordinate (13 digits at least), far inside I-HANG's 1e-9.
+void refuse_broken_rounding(const HexMesh& m, const std::vector<Vec3>& w, const std::string& path) {
+  std::vector<char> moved(m.vertices.size(), 0);
+  size_t moved_count = 0;
+  for (size_t i = 0; i < w.size(); ++i) moved_count += moved[i] = !(w[i] == m.vertices[i]);
+  if (moved_count == 0) return;
+  auto refuse = [&](const std::string& what, int64_t element) {
+    throw Error(ErrorKind::InvariantViolated,
+                "cannot write " + path + ": rounding the node coordinates to " + std::to_string(kInpRealWidth) +
+                    " characters " + what + " (write .vtu, .msh or .hex, which keep every bit)", path, {element});
+  };
+  std::vector<char> broken(m.hexes.size(), 0);
+  parallel_for(size_t(0), m.hexes.size(), [&](size_t h) {
+    const Hex& hex = m.hexes[h];
+    if (std::none_of(hex.begin(), hex.end(), [&](uint32_t v) { return moved[v]; })) return;
+    broken[h] = !exact::hex_certified_valid(corners(w, hex)) && exact::hex_certified_valid(corners(m.vertices, hex));
+  });
+  if (auto it = std::find(broken.begin(), broken.end(), 1); it != broken.end()) {
+    const int64_t h = it - broken.begin() + 1;
+    refuse("makes hex " + std::to_string(h) + " invalid (exact certificate)", h);
+  }
+  // Two vertices can only meet where one of them moved: the moved ones by written position, then every vertex.
+  std::unordered_map<Vec3, uint32_t, PointHash> at;
+  at.reserve(moved_count);
+  for (size_t i = 0; i < w.size(); ++i)
+    if (moved[i]) at.emplace(w[i], uint32_t(i));
+  for (size_t i = 0; i < w.size(); ++i) {
+    auto it = at.find(w[i]);
+    if (it != at.end() && !(m.vertices[it->second] == m.vertices[i]))
+      refuse("makes nodes " + std::to_string(std::min<size_t>(i, it->second) + 1) + " and " +
+                 std::to_string(std::max<size_t>(i, it->second) + 1) + " coincide", -1);
+  }
+}
+
+using Terms = std::vector<std::pair<uint32_t, double>>;  // (vertex, weight): vertex = sum weight * master
+
+// Each hanging node's constraint over nodes that do not hang. HexMesh::hanging can chain (the corner of a
+// coarse face can itself sit on a coarser edge); a solver eliminates each dependent DOF once and Abaqus does
+// not take it on another equation's independent side, so a hanging master is replaced by its own constraint.
+class Constraints {
+ public:
+  Constraints(const HexMesh& m, const std::string& path)
+      : m_(m), path_(path), terms_(m.hanging.size()), state_(m.hanging.size(), 0) {
+    for (size_t i = 0; i < m.hanging.size(); ++i) {
+      auto [it, fresh] = index_.emplace(m.hanging[i].vertex, uint32_t(i));
+      if (fresh) continue;
+      const HangingNode &a = m.hanging[it->second], &b = m.hanging[i];
+      if (a.kind != b.kind || !std::equal(a.masters.begin(), a.masters.begin() + a.kind, b.masters.begin()))
+        fail("node " + std::to_string(b.vertex + 1) + " has two different hanging-node constraints", b.vertex);
+    }
+  }
+  // The expanded constraint of the first entry of each hanging vertex; empty for a repeated entry.
+  const Terms& of(size_t i) {
+    static const Terms none;
+    if (index_.at(m_.hanging[i].vertex) != i) return none;
+    return expand(uint32_t(i), 0);
+  }
+
+ private:
+  static constexpr int kMaxDepth = 64;  // hexref's 2:1 meshes chain one or two deep
+
+  [[noreturn]] void fail(const std::string& what, uint32_t vertex) const {
+    throw Error(ErrorKind::InvariantViolated, "cannot write " + path_ + ": " + what, path_, {int64_t(vertex) + 1});
+  }
+
+  const Terms& expand(uint32_t i, int depth) {
+    if (state_[i] == 2) return terms_[i];
+    const HangingNode& g = m_.hanging[i];
+    if (state_[i] == 1 || depth > kMaxDepth)
+      fail("the hanging-node constraint of node " + std::to_string(g.vertex + 1) + " depends on itself (or chains over " +
+               std::to_string(kMaxDepth) + " deep)", g.vertex);
+    state_[i] = 1;
+    Terms t;
+    auto add = [&t](uint32_t v, double w) {
+      auto it = std::find_if(t.begin(), t.end(), [v](const auto& e) { return e.first == v; });
+      if (it == t.end()) t.push_back({v, w});
+      else it->second += w;
+    };
+    for (int k = 0; k < g.kind; ++k) {
+      const double w = 1.0 / g.kind;
+      auto master = index_.find(g.masters[size_t(k)]);
+      if (master == index_.end()) add(g.masters[size_t(k)], w);
+      else
+        for (const auto& [v, wv] : expand(master->second, depth + 1)) add(v, w * wv);  // dyadic: exact
+    }
+    terms_[i] = std::move(t);
+    state_[i] = 2;
+    return terms_[i];
+  }
+
+  const HexMesh& m_;
+  const std::string& path_;
+  std::unordered_map<uint32_t, uint32_t> index_;  // hanging vertex -> its first entry
+  std::vector<Terms> terms_;
+  std::vector<char> state_;  // 0 new, 1 being expanded, 2 done
+};
+
+// *EQUATION: per hanging node and DOF (1-3 displacements, 11 temperature), the term count, then
+// "node, dof, coefficient" triples, the dependent first with coefficient 1, at most 4 terms per line.
+void put_equations(OutBuffer& out, const HexMesh& m) {
+  if (m.hanging.empty()) return;
+  Constraints constraints(m, out.path());
+  out.put("** hanging nodes: each is tied to the nodes of the coarser edge or face it lies on\n*EQUATION\n");
+  for (size_t i = 0; i < m.hanging.size(); ++i) {
+    const Terms& t = constraints.of(i);
+    if (t.empty()) continue;
+    for (int dof : {1, 2, 3, 11}) {
+      out.put_int(int64_t(t.size()) + 1);
+      out.put('\n');
+      auto term = [&](uint32_t v, double c) {
+        out.put_int(int64_t(v) + 1);
+        out.put(", ");
+        out.put_int(dof);
+        out.put(", ");
+        put_inp_real(out, c);
+      };
+      term(m.hanging[i].vertex, 1);
+      for (size_t k = 0; k < t.size(); ++k) {
+        out.put((k + 1) % 4 == 0 ? "\n" : ", ");
+        term(t[k].first, -t[k].second);
+      }
+      out.put('\n');
+    }
+  }
+}
+
 }  // namespace
 
 void write_inp(OutBuffer& out, const HexMesh& m) {
+  const std::vector<Vec3> written = written_coordinates(m);
+  refuse_broken_rounding(m, written, out.path());
   out.put("*HEADING\nhexref hexahedral mesh\n*NODE\n");
   for (size_t i = 0; i < m.vertices.size(); ++i) {
     out.put_int(int64_t(i) + 1);
     for (int k = 0; k < 3; ++k) {
       out.put(", ");
-      out.put_double(m.vertices[i][k]);
+      put_inp_real(out, m.vertices[i][k]);
     }
     out.put('\n');
   }
@@ -48,15 +262,26 @@ void write_inp(OutBuffer& out, const HexMesh& m) {
       out.put('\n');
     }
   }
-  if (m.level.empty()) return;
-  std::map<int32_t, std::vector<uint32_t>> levels;
-  for (size_t h = 0; h < m.hexes.size(); ++h) levels[m.level[h]].push_back(uint32_t(h));
-  for (const auto& [level, hexes] : levels) {
-    out.put("*ELSET, ELSET=LEVEL_");
-    out.put_int(level);
-    out.put('\n');
-    put_id_list(out, hexes);
+  // NALL and EALL: CalculiX 2.20 defines neither, and a deck needs them for *NODE PRINT and one *SOLID SECTION.
+  for (const auto& [keyword, count] :
+       {std::pair<const char*, size_t>{"*NSET, NSET=NALL", m.vertices.size()}, {"*ELSET, ELSET=EALL", m.hexes.size()}}) {
+    if (count == 0) continue;
+    out.put(keyword);
+    out.put(", GENERATE\n1, ");
+    out.put_int(int64_t(count));
+    out.put(", 1\n");
   }
+  if (!m.level.empty()) {
+    std::map<int32_t, std::vector<uint32_t>> levels;
+    for (size_t h = 0; h < m.hexes.size(); ++h) levels[m.level[h]].push_back(uint32_t(h));
+    for (const auto& [level, hexes] : levels) {
+      out.put("*ELSET, ELSET=LEVEL_");
+      out.put_int(level);
+      out.put('\n');
+      put_id_list(out, hexes);
+    }
+  }
+  put_equations(out, m);
 }
 
 // ---- inp reader ----

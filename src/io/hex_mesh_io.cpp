@@ -17,8 +17,6 @@ std::string lower(std::string s) {
   return s;
 }
 
-std::string sidecar_path(const std::string& path) { return path + ".hanging.txt"; }
-
 bool exists(const std::string& path) {
   struct stat st {};
   return ::stat(path.c_str(), &st) == 0;
@@ -44,6 +42,10 @@ void read_sidecar(const std::string& path, HexMesh& mesh) {
 
 }  // namespace
 
+std::string hanging_sidecar_path(const std::string& mesh_path) { return mesh_path + ".hanging.txt"; }
+
+bool hex_format_carries_hanging(const std::string& format) { return format == "hex" || format == "inp"; }
+
 std::string hex_mesh_format(const std::string& path) {
   size_t slash = path.find_last_of('/');
   size_t dot = path.find_last_of('.');
@@ -67,7 +69,7 @@ void write_hex_mesh(const std::string& path, const HexMesh& mesh, const HexWrite
   const bool sidecar = format != "hex" && !mesh.hanging.empty();
   AtomicFile main(path);
   std::unique_ptr<AtomicFile> side;
-  if (sidecar) side = std::make_unique<AtomicFile>(sidecar_path(path));
+  if (sidecar) side = std::make_unique<AtomicFile>(hanging_sidecar_path(path));
   {
     detail::OutBuffer out(main.file(), path);
     write_body(out, format, mesh, options);
@@ -80,7 +82,7 @@ void write_hex_mesh(const std::string& path, const HexMesh& mesh, const HexWrite
   }
   main.commit();
   // A sidecar left from an earlier write would otherwise attach stale hanging nodes to this mesh.
-  if (format != "hex" && !sidecar && exists(sidecar_path(path))) remove_output(sidecar_path(path));
+  if (format != "hex" && !sidecar && exists(hanging_sidecar_path(path))) remove_output(hanging_sidecar_path(path));
 }
 
 HexMesh read_hex_mesh_from_bytes(std::string_view data, const std::string& name) {
@@ -107,8 +109,8 @@ HexMesh read_hex_mesh(const std::string& path) {
                 "cannot read " + path + ": unknown extension (use .vtu .vtk .msh .inp .mesh .hex)", path);
   const std::string data = detail::read_whole_file(path);
   HexMesh mesh = read_hex_mesh_from_bytes(data, path);
-  if (format != "hex" && exists(sidecar_path(path))) {
-    read_sidecar(sidecar_path(path), mesh);
+  if (format != "hex" && exists(hanging_sidecar_path(path))) {
+    read_sidecar(hanging_sidecar_path(path), mesh);
     detail::check_read(mesh, path);
   }
   return mesh;

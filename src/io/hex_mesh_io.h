@@ -35,7 +35,14 @@
 //                              midpoint of m1 m2, kind 4: centre of face m1 m2 m3 m4)
 //
 // Hanging nodes in the other formats: a sidecar `<path>.hanging.txt` holding the `hanging K` block, written
-// only when the list is non-empty (a stale sidecar is removed) and read back when present.
+// only when the list is non-empty (a stale sidecar is removed) and read back when present. `.inp` also carries
+// them as `*EQUATION` constraints (displacements 1-3 and temperature 11) so that CalculiX / Abaqus solve it as
+// it is; its reader ignores them and reads the sidecar, which stays the exact description.
+//
+// `.inp` numbers: at most 20 characters (kInpRealWidth). A coordinate is written as its shortest round-trip
+// decimal when that fits, else rounded to the most significant digits that fit (13 at least). The writer
+// refuses (InvariantViolated, "rounding ... makes hex H invalid") when the rounded coordinates would turn a
+// certified-valid hex into one that is not (exact::hex_certified_valid), or two distinct vertices into one.
 //
 // Readers order vertices and hexes by ascending id/tag where the format has ids (msh, inp); ids need not be
 // contiguous. Lower-dimensional elements (points, lines, triangles, quads - boundary elements that Gmsh and
@@ -66,6 +73,20 @@ HexMesh read_hex_mesh(const std::string& path);
 // The same from bytes in memory (no sidecar); `name` gives the format by its extension and names the file in
 // messages. The fuzzers' entry point.
 HexMesh read_hex_mesh_from_bytes(std::string_view data, const std::string& name);
+
+// Whether the format carries the hanging-node constraints itself ("hex": natively, "inp": as *EQUATION); the
+// others only through the sidecar (hanging_sidecar_path), which a solver does not read.
+bool hex_format_carries_hanging(const std::string& format);
+std::string hanging_sidecar_path(const std::string& mesh_path);
+
+// CalculiX reads real fields of at most 20 characters ("ERROR reading *NODE" beyond); Abaqus's free format
+// (256-character lines) is quoted with the same 20 per real, so 20 it is (spec/formats.md).
+inline constexpr size_t kInpRealWidth = 20;
+// `v` as an .inp real: shortest round-trip form when it fits in kInpRealWidth characters, else rounded to the
+// most significant digits that fit. Throws Error(InvariantViolated) for a non-finite `v`, or one that only
+// fits by rounding to infinity. The one formatter for every real of an .inp (nodes, coefficients, and the
+// values a test or deck writes beside it).
+std::string inp_real(double v);
 
 // The format key for a path: "vtu", "vtk", "msh", "inp", "mesh", "hex", or "" when unsupported.
 std::string hex_mesh_format(const std::string& path);

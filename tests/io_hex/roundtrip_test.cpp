@@ -1,4 +1,5 @@
-// Every format: write -> read gives the same mesh, bit for bit (what the format can carry).
+// Every format: write -> read gives the same mesh, bit for bit (what the format can carry; .inp rounds coordinates to 20 characters).
+#include <charconv>
 #include <chrono>
 
 #include "io/atomic_file.h"
@@ -18,6 +19,18 @@ const Case kCases[] = {{"hex", 41, true}, {"vtu", 41, true}, {"vtk", 41, true}, 
 
 std::string label(const Case& c) { return std::string(c.ext) + (c.ext == std::string("msh") ? std::to_string(c.msh_version) : ""); }
 
+// What the file holds: .inp rounds every coordinate to at most 20 characters (CalculiX's field width), the others
+// keep every bit.
+HexMesh as_written(HexMesh m, const Case& c) {
+  if (c.ext != std::string("inp")) return m;
+  for (Vec3& p : m.vertices)
+    for (int k = 0; k < 3; ++k) {
+      const std::string s = inp_real(p[k]);
+      std::from_chars(s.data(), s.data() + s.size(), p[k]);  // not stod: it throws on subnormals
+    }
+  return m;
+}
+
 HexMesh roundtrip(const HexMesh& m, const Case& c, const std::filesystem::path& dir) {
   std::string path = (dir / ("mesh." + std::string(c.ext))).string();
   HexWriteOptions o;
@@ -32,7 +45,7 @@ TEST(HexIoRoundTrip, GridWithRegionsAndLevels) {
     auto dir = scratch_dir("rt-grid-" + label(c));
     HexMesh want = m;
     if (!c.keeps_level) want.level.clear();
-    expect_same_mesh(want, roundtrip(m, c, dir), label(c));
+    expect_same_mesh(as_written(want, c), roundtrip(m, c, dir), label(c));
   }
 }
 
@@ -42,7 +55,7 @@ TEST(HexIoRoundTrip, HangingNodesNativeAndSidecar) {
     auto dir = scratch_dir("rt-hanging-" + label(c));
     HexMesh want = m;
     if (!c.keeps_level) want.level.clear();
-    expect_same_mesh(want, roundtrip(m, c, dir), label(c));
+    expect_same_mesh(as_written(want, c), roundtrip(m, c, dir), label(c));
     bool native = c.ext == std::string("hex");
     EXPECT_EQ(!native, std::filesystem::exists(dir / ("mesh." + std::string(c.ext) + ".hanging.txt"))) << label(c);
   }
@@ -64,7 +77,7 @@ TEST(HexIoRoundTrip, WithoutRegionsAndLevels) {
     auto dir = scratch_dir("rt-plain-" + label(c));
     HexMesh want = m;
     if (c.ext == std::string("mesh")) want.region.assign(m.hexes.size(), 0);  // MEDIT always has a ref
-    expect_same_mesh(want, roundtrip(m, c, dir), label(c));
+    expect_same_mesh(as_written(want, c), roundtrip(m, c, dir), label(c));
   }
 }
 
@@ -74,8 +87,8 @@ TEST(HexIoRoundTrip, EmptyMeshAndPointsOnly) {
   points.vertices = {{1.5, -2, 3}, {0.1, 0.2, 0.3}};
   for (const Case& c : kCases) {
     auto dir = scratch_dir("rt-empty-" + label(c));
-    expect_same_mesh(empty, roundtrip(empty, c, dir), label(c) + " empty");
-    expect_same_mesh(points, roundtrip(points, c, dir), label(c) + " points only");
+    expect_same_mesh(as_written(empty, c), roundtrip(empty, c, dir), label(c) + " empty");
+    expect_same_mesh(as_written(points, c), roundtrip(points, c, dir), label(c) + " points only");
   }
 }
 
@@ -87,7 +100,7 @@ TEST(HexIoRoundTrip, ExtremeCoordinates) {
     auto dir = scratch_dir("rt-extreme-" + label(c));
     HexMesh want = m;
     if (!c.keeps_level) want.level.clear();
-    expect_same_mesh(want, roundtrip(m, c, dir), label(c));
+    expect_same_mesh(as_written(want, c), roundtrip(m, c, dir), label(c));
   }
 }
 
