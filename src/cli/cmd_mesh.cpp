@@ -37,6 +37,7 @@ const std::vector<OptionSpec> kMeshOptions = with_level_set_options({
     {"--domain", true, "x0,y0,z0,x1,y1,z1 (default: bounding box grown by --margin, made a cube)"},
     {"--margin", true, "domain margin per side, relative to the longest side (default 0.1)"},
     {"--split", true, "adaptive (default) | uniform"},
+    {"--transitions", true, "hanging (default) | templates: adaptive leaves next to finer ones keep hanging nodes or are filled with conforming templates (spec/transitions.md)"},
     {"--smooth", true, "centroid smoothing steps with the exact Jacobian gate (default 10; 0: none)"},
     {"--smooth-quality", true, "also undo moves leaving a hex below min(this, its scaled Jacobian before the step) (default 0.3; 0: positivity only, the paper)"},
     {"--optimise", true, "sweeps of local optimisation of the hexes below --optimise-target after smoothing, exact gate (default 4; 0: none)"},
@@ -138,6 +139,10 @@ MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
   if (split == "adaptive") o.split = SplitMode::Adaptive;
   else if (split == "uniform") o.split = SplitMode::Uniform;
   else throw Error(ErrorKind::BadOption, "--split must be adaptive or uniform, not '" + split + "'");
+  const std::string transitions = args.value("--transitions").value_or("hanging");
+  if (transitions == "hanging") o.transitions = TransitionMode::Hanging;
+  else if (transitions == "templates") o.transitions = TransitionMode::Templates;
+  else throw Error(ErrorKind::BadOption, "--transitions must be hanging or templates, not '" + transitions + "'");
   const std::string check = args.value("--check").value_or("cheap");
   if (check == "cheap") o.check = CheckLevel::Cheap;
   else if (check == "full") o.check = CheckLevel::Full;
@@ -186,7 +191,7 @@ MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
     if (!(o.boundary_merge.max_angle_degrees >= 0 && o.boundary_merge.max_angle_degrees < 90))
       throw Error(ErrorKind::BadOption, "--merge-angle must be in [0, 90) degrees");
   }
-  parameters = {{"split", split}, {"check", check}, {"scaffold", "cuboid"}, {"smooth", o.smooth.steps},
+  parameters = {{"split", split}, {"transitions", transitions}, {"check", check}, {"scaffold", "cuboid"}, {"smooth", o.smooth.steps},
                 {"smooth_quality", o.smooth.min_quality},
                 {"optimise", o.optimise.sweeps}, {"optimise_target", o.optimise.target}, {"distance_fit", o.distance_fit.passes}, {"crease_fit", o.crease_fit.rounds}, {"features", o.features.enabled}, {"feature_capture", o.features.capture},
                 {"feature_cos", o.features.cos_sharp}, {"corner_cos", o.features.cos_corner},
@@ -353,6 +358,10 @@ int cmd_mesh(const std::vector<std::string>& argv) {
               "%.4f, %lld inverted\n",
               result.mesh.hexes.size(), result.mesh.vertices.size(), result.mesh.hanging.size(), result.tolerance.levels,
               result.tolerance.rounded, result.min_scaled_jacobian, (long long)result.inverted);
+  if ((ok || args.has("--keep-invalid")) && !result.mesh.hanging.empty() && !hex_format_carries_hanging(hex_mesh_format(out)))
+    std::printf("hexref mesh: %s cannot carry the constraints of its %zu hanging nodes; they are in %s, which solvers do not "
+                "read (.inp writes them as *EQUATION; --split uniform and --transitions templates have none)\n",
+                out.c_str(), result.mesh.hanging.size(), hanging_sidecar_path(out).c_str());
   for (const auto& r : result.invariants) {
     if (r.ok()) continue;
     std::printf("invariant %s FAILED (%lld of %lld): %s\n", r.id.c_str(), (long long)r.violations, (long long)r.checked,

@@ -248,11 +248,20 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
     result.block_levels = lattice.levels();
     say("subdivision (" + std::to_string(attempt_levels) + " levels" +
         (input.scaffold ? ", " + std::to_string(lattice.levels()) + " per scaffold block" : std::string()) + ")");
-    const CellTree tree(lattice, options.split, [&](uint32_t block, LatticeIndex lo, LatticeIndex hi) {
+    CellTree tree(lattice, options.split, [&](uint32_t block, LatticeIndex lo, LatticeIndex hi) {
       return surfaces.any_meets_box(lattice.cell_bounds(block, lo, hi));
     });
-    result.tree = tree.stats();
     clock.lap("subdivision");
+    // Conforming transitions (spec/transitions.md): templates placed on the final tree, which they may refine.
+    transition::TransitionPlan transitions;
+    result.transitions = {};
+    if (options.transitions == TransitionMode::Templates && options.split == SplitMode::Adaptive) {
+      say("transitions");
+      transitions = transition::place_transitions(tree);
+      result.transitions = transitions.stats;
+      clock.lap("transitions");
+    }
+    result.tree = tree.stats();
     // The tree's counts give the estimate again; on a scaffold only they are right (resource_estimate.h).
     auto from_tree = [&](int deeper) {
       return estimate_from_tree(attempt_levels, double(result.tree.leaves), double(result.tree.boundary_leaves),
@@ -273,6 +282,7 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
     say("final split");
     FinalSplitOptions split_options = options.final_split;
     split_options.snap_band = options.snap_factor * attempt_tolerance.rounded;
+    if (!transitions.placed.empty()) split_options.transitions = &transitions;
     result.final_split = {};
     try {
       result.mesh = build_final_mesh(tree, surfaces, corners, split_options, result.final_split);

@@ -30,6 +30,7 @@
 #include "subdivide/thin_parts.h"
 #include "subdivide/tolerance.h"
 #include "subdivide/vertex_classification.h"
+#include "transition/placement.h"
 
 namespace hexref {
 
@@ -40,6 +41,7 @@ struct MeshOptions {
   int levels = 6;
   ToleranceRounding rounding = ToleranceRounding::Linear;
   SplitMode split = SplitMode::Adaptive;
+  TransitionMode transitions = TransitionMode::Hanging;  // adaptive only: templates fill leaves next to finer ones
   FinalSplitOptions final_split;
   int extra_levels = 2;      // S38: how many levels deeper a run may go when two surfaces share a cell
   bool split_tunnels = false;  // S38 literal: go one level deeper while tunnel cells remain (costly)
@@ -108,6 +110,7 @@ struct MeshResult {
   ResourceEstimate tree_estimate;  // the resource model from the last attempt's tree (resource_estimate.h)
   ClassificationStats classification;
   FinalSplitStats final_split;
+  transition::TransitionStats transitions;  // --transitions templates: templates placed, leaves refined to reach them
   FeatureStats features;
   CaptureStats capture;
   SmoothStats smoothing;

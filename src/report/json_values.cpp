@@ -123,6 +123,11 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
                            {"inverted_piece_cases", s.inverted_piece_cases},
                            {"mc33_cases", s.cases}};
   if (result.thin_parts.diagnosed) report["thin_parts"] = thin_parts_json(result.thin_parts, s.thin_part_snaps);
+  const auto& tr = result.transitions;  // --transitions templates (spec/transitions.md); zeros otherwise
+  report["transitions"] = {{"edge_templates", tr.edge_templates},
+                           {"face_templates", tr.face_templates},
+                           {"refined_cells", tr.refined_cells},
+                           {"rounds", tr.rounds}};
   report["quality"] = {{"inverted", result.inverted},
                        {"validity", validity_json(result.quality)},
                        {"min_scaled_jacobian", result.min_scaled_jacobian},

@@ -141,6 +141,13 @@ void CellTree::balance() {
   }
 }
 
+void CellTree::split_leaves(const std::vector<int32_t>& leaves) {
+  for (int32_t leaf : leaves)
+    if (cells_[leaf].is_leaf() && cells_[leaf].level < leaf_level()) split(leaf);
+  balance();
+  collect_leaves();
+}
+
 void CellTree::collect_leaves() {
   leaves_.clear();
   stats_ = CellTreeStats{0, 0, 0, stats_.balance_splits, std::vector<int64_t>(lattice_.levels(), 0)};

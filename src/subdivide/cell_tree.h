@@ -55,6 +55,9 @@ class CellTree {
   // Every leaf of `block` whose closed cell holds p.
   void leaves_containing(uint32_t block, LatticeIndex p, std::vector<int32_t>& out) const;
   const CellTreeStats& stats() const { return stats_; }
+  // Splits these leaves (the transition placement refines a leaf no template realises, src/transition/), then
+  // restores the 2:1 rule and the leaf list.
+  void split_leaves(const std::vector<int32_t>& leaves);
 
  private:
   void split(int32_t cell);

@@ -22,6 +22,8 @@
 
 namespace hexref {
 
+namespace transition { struct TransitionPlan; }
+
 struct FinalSplitOptions {
   double cut_clamp = 0.25; // cut points stay within [clamp, 1 - clamp] of their cell edge
   double snap_band = 0;    // corners this close to the surface may be snapped across it (the pipeline sets it)
@@ -32,6 +34,8 @@ struct FinalSplitOptions {
   // Thin-part repair (thin_parts.h): a corner of each of these edges, within the snap band, is snapped into the
   // part the sampling missed, the nearer one first (S38: BOUNDARY corners may carry either sign). Null: none.
   const std::vector<ThinEdge>* thin_edges = nullptr;
+  // Conforming transitions (src/transition/): leaves with a placed template are filled with it. Null: hanging nodes.
+  const transition::TransitionPlan* transitions = nullptr;
 };
 
 struct FinalSplitStats {

@@ -1,0 +1,81 @@
+#include "transition/placement.h"
+
+#include <string>
+#include <vector>
+
+#include "core/cancel.h"
+#include "core/error.h"
+
+namespace hexref::transition {
+
+namespace {
+// The level of the leaf holding lattice point q (signed coordinates), or -1 outside the domain.
+int level_at(const CellTree& tree, const int64_t q[3]) {
+  const int64_t n = tree.lattice().n();
+  for (int a = 0; a < 3; ++a)
+    if (q[a] < 0 || q[a] >= n) return -1;
+  return tree.cells()[tree.locate({uint32_t(q[0]), uint32_t(q[1]), uint32_t(q[2])})].level;
+}
+}  // namespace
+
+Refinement leaf_refinement(const CellTree& tree, int32_t index) {
+  const Cell& c = tree.cells()[index];
+  const int64_t s = tree.size_of(c), o[3] = {c.origin.i, c.origin.j, c.origin.k};
+  Refinement r;
+  for (int a = 0; a < 3; ++a)
+    for (int side = 0; side < 2; ++side) {
+      int64_t q[3] = {o[0] + s / 2, o[1] + s / 2, o[2] + s / 2};
+      q[a] = side ? o[a] + s : o[a] - 1;  // just across the face centre
+      if (level_at(tree, q) > c.level) r.faces |= uint8_t(1u << face_index(a, side));
+    }
+  for (int a = 0; a < 3; ++a) {
+    const int b = (a + 1) % 3, k = (a + 2) % 3;
+    for (int sb = 0; sb < 2; ++sb)
+      for (int sk = 0; sk < 2; ++sk) {
+        // The three other cells around the edge, each probed next to the edge's midpoint.
+        const int64_t eb = o[b] + sb * s, ek = o[k] + sk * s;
+        for (int nb = 0; nb < 2; ++nb)
+          for (int nk = 0; nk < 2; ++nk) {
+            if (nb == 1 - sb && nk == 1 - sk) continue;  // the leaf itself (it lies on the far side of its own edge)
+            int64_t q[3];
+            q[a] = o[a] + s / 2;
+            q[b] = nb ? eb : eb - 1;
+            q[k] = nk ? ek : ek - 1;
+            if (level_at(tree, q) > c.level) r.edges |= uint16_t(1u << edge_index(a, sb, sk));
+          }
+      }
+  }
+  return r;
+}
+
+TransitionPlan place_transitions(CellTree& tree) {
+  if (tree.lattice().multi_block())
+    throw Error(ErrorKind::BadOption, "--transitions templates needs the cuboid (a scaffold's blocks are not done yet)");
+  TransitionPlan plan;
+  for (;;) {
+    ++plan.stats.rounds;
+    plan.placed.clear();
+    plan.stats.edge_templates = plan.stats.face_templates = 0;
+    std::vector<int32_t> split;
+    for (int32_t leaf : tree.leaves()) {
+      check_cancelled();
+      if (tree.cells()[leaf].level >= tree.leaf_level()) continue;  // nothing is finer
+      const Refinement r = leaf_refinement(tree, leaf);
+      if (r.faces == 0 && r.edges == 0) continue;
+      if (tree.cells()[leaf].boundary)  // a cut cell is never a template (only adaptive trees get here)
+        throw Error(ErrorKind::InvariantViolated, "a boundary cell above the deepest level has finer neighbours");
+      PlacedTemplate p;
+      if (!match_template(r, p.kind, p.symmetry)) {
+        split.push_back(leaf);
+        continue;
+      }
+      (p.kind == TemplateKind::Edge ? plan.stats.edge_templates : plan.stats.face_templates) += 1;
+      plan.placed.emplace(leaf, p);
+    }
+    if (split.empty()) return plan;
+    plan.stats.refined_cells += static_cast<int64_t>(split.size());
+    tree.split_leaves(split);
+  }
+}
+
+}  // namespace hexref::transition
