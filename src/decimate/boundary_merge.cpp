@@ -8,6 +8,7 @@
 #include "invariants/face_table.h"
 #include "quality/hex_volume.h"
 #include "quality/jacobian.h"
+#include "quality/move_gate.h"
 #include "smooth/csr.h"
 #include "smooth/pinned_vertices.h"
 
@@ -167,12 +168,12 @@ void merge_boundary_cells(HexMesh& mesh, const Box3& domain, const SurfaceIndex&
       find_candidates(mesh, across, boundary_face, pinned, around, options.max_angle_degrees);
   stats.candidates = static_cast<int64_t>(candidates.size());
 
-  const double floor = std::max(options.min_quality, stats.min_scaled_jacobian_before);
-  auto bound = [&](double before) { return std::min(before, floor); };
+  // Each hex may end as low as min(its value before, max(min_quality, the mesh's minimum before)).
+  const GateRule rule{true, std::max(options.min_quality, stats.min_scaled_jacobian_before)};
   auto passes = [&](const Hex& h, double before, int64_t& inverted, int64_t& quality) {
-    const HexPoints x = points_of(mesh, h);
-    if (!corners_positive_exact(x)) return ++inverted, false;
-    if (scaled_jacobian(x) < bound(before)) return ++quality, false;
+    const GateVerdict v = judge_hex(points_of(mesh, h), rule.limits(before));
+    if (v == GateVerdict::Invalid) return ++inverted, false;
+    if (v == GateVerdict::LowQuality) return ++quality, false;
     return true;
   };
   // made_hanging: F's nodes of the merges so far; in_merge: every vertex of their pairs; merged: their hexes.

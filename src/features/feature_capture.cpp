@@ -7,6 +7,7 @@
 
 #include "exact/point_triangle_distance.h"
 #include "quality/jacobian.h"
+#include "quality/move_gate.h"
 
 namespace hexref {
 
@@ -153,21 +154,20 @@ class Capture {
   }
 
   // The chain moves as a whole (one vertex alone would kink it); then, as in the smoothing gate, every vertex of a
-  // hex that inverted (exact) or fell below min(its quality before, floor) is put back, until no hex is bad.
+  // hex that the move gate refuses (not certified valid, or below min(its quality before, floor)) is put back,
+  // until no hex is bad.
   void move_together(const std::vector<std::pair<uint32_t, Vec3>>& moves) {
     std::vector<uint32_t> hexes;
     for (const auto& [v, target] : moves) hexes.insert(hexes.end(), around_[v].begin(), around_[v].end());
     std::sort(hexes.begin(), hexes.end());
     hexes.erase(std::unique(hexes.begin(), hexes.end()), hexes.end());
-    std::unordered_map<uint32_t, double> before;
-    for (uint32_t e : hexes) before[e] = scaled_jacobian(hex_points(m_, e));
+    MoveGate gate(m_, GateRule{true, floor_});
+    gate.watch(std::move(hexes));
     std::unordered_map<uint32_t, Vec3> old;
     for (const auto& [v, target] : moves) old[v] = m_.vertices[v], m_.vertices[v] = target;
     for (;;) {
       std::vector<uint32_t> undo;
-      for (uint32_t e : hexes) {
-        const HexPoints x = hex_points(m_, e);
-        if (corners_positive_exact(x) && scaled_jacobian(x) >= std::min(before[e], floor_)) continue;
+      for (uint32_t e : gate.failing()) {
         for (uint32_t v : m_.hexes[e]) {
           const auto it = old.find(v);
           if (it != old.end() && !(m_.vertices[v] == it->second)) undo.push_back(v);

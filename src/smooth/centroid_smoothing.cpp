@@ -11,6 +11,7 @@
 #include "exact/point_triangle_distance.h"
 #include "octree/triangle_octree.h"
 #include "quality/jacobian.h"
+#include "quality/move_gate.h"
 #include "smooth/csr.h"
 
 namespace hexref {
@@ -94,17 +95,16 @@ class Smoother {
         for (size_t e = 0; e < quality.size(); ++e)
           if (quality[e] < floor) below_floor.try_emplace(e, quality[e]);
       }
+      const GateRule rule{options_.min_quality > 0, floor};
       for (;;) {
         std::vector<char> bad(check.size());
         parallel_for(size_t(0), check.size(), [&](size_t i) {
-          const HexPoints x = hex_points(m_, check[i]);
-          bad[i] = !corners_positive_exact(x);
-          if (!bad[i] && options_.min_quality > 0) {
-            const double q = scaled_jacobian(x);
-            quality[check[i]] = q;
-            const double* before = below_floor.find(check[i]);
-            bad[i] = q < (before ? *before : floor);
-          }
+          const uint32_t e = check[i];
+          const double* before = rule.quality ? below_floor.find(e) : nullptr;
+          // The gate writes the hex's new scaled Jacobian into `quality`; a refused hex is checked again after
+          // its vertices are undone (or had none moved), so `quality` ends current.
+          bad[i] = judge_hex(hex_points(m_, e), rule.limits(before ? *before : floor),
+                             rule.quality ? &quality[e] : nullptr) != GateVerdict::Pass;
         });
         std::vector<uint32_t> undone;
         for (size_t i = 0; i < check.size(); ++i)
@@ -314,16 +314,10 @@ class Smoother {
     for (const auto& [key, value] : claim) {
       const uint32_t v = value.second;
       const Vec3 old = m_.vertices[v];
-      const std::vector<uint32_t> around = hexes_around({v});
-      std::vector<double> before;
-      for (uint32_t e : around) before.push_back(scaled_jacobian(hex_points(m_, e)));
+      MoveGate gate(m_, GateRule{true, options_.min_quality});
+      gate.watch(hexes_around({v}));
       m_.vertices[v] = curves_[key.first].corners()[key.second];
-      bool ok = true;
-      for (size_t i = 0; i < around.size() && ok; ++i) {
-        const HexPoints x = hex_points(m_, around[i]);
-        ok = corners_positive_exact(x) && scaled_jacobian(x) >= std::min(before[i], options_.min_quality);
-      }
-      if (ok) ++stats_.corners_snapped;
+      if (gate.passes()) ++stats_.corners_snapped;
       else m_.vertices[v] = old, ++stats_.corner_snaps_refused;
     }
   }
@@ -385,7 +379,7 @@ class Smoother {
 
   bool hexes_valid(const std::vector<uint32_t>& hexes) const {
     for (uint32_t e : hexes)
-      if (!corners_positive_exact(hex_points(m_, e))) return false;
+      if (!hex_valid(hex_points(m_, e))) return false;
     return true;
   }
 

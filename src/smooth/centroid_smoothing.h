@@ -15,16 +15,18 @@
 //     vertex is fixed, after one move before the first step: for each input feature corner, the nearest
 //     corner-tagged vertex of its object within the radius is put on it (gated like a step);
 //   volume vertex (S48): the average of the centroids of its hexes.
-// The gate (S56, `per vertex`): after a step, every hex around a changed vertex is checked exactly (orient3d on
-// the new doubles, all 8 corners). For each inverted hex every moved vertex it depends on (its own, and the
-// masters of its hanging nodes) is undone (reset to its old position); hanging nodes are re-set and the hexes
-// around the undone vertices are checked again, until none is inverted. Each round undoes at least one vertex
+// The gate (S56, `per vertex`): after a step, every hex around a changed vertex is checked by the move gate
+// (quality/move_gate.h: certified valid, det J > 0 on the whole hex, exact; not only at the 8 corners). For each
+// refused hex every moved vertex it depends on (its own, and the masters of its hanging nodes) is undone (reset to
+// its old position); hanging nodes are re-set and the hexes around the undone vertices are checked again, until
+// none is refused. Each round undoes at least one vertex
 // (a hex whose vertices all kept their old positions is as valid as before), so the loop ends. Optional quality
 // gate (`min_quality` > 0, beyond the paper): a moved vertex is also undone when a hex around it ends with a
 // scaled Jacobian below min(its value before the step, max(min_quality, the mesh's minimum before the step)),
 // so the mesh's minimum scaled Jacobian never decreases.
 //
-// Pre: I-JAC (every corner determinant > 0, exact), I-HANG. Post: I-JAC and I-HANG still hold, box vertices stay
+// Pre: every hex certified valid, I-HANG. Post: both still hold (a hex that came in not certified valid is not made
+// worse: the moves of its vertices are undone), box vertices stay
 // on their planes bit-exactly. Arithmetic: positions floating point; the gate exact. Complexity per step:
 // O(vertices * (degree + projection query)) plus O(checked hexes) per gate round. Deterministic.
 #pragma once

@@ -8,6 +8,7 @@
 #include "exact/point_triangle_distance.h"
 #include "features/crease_distance.h"
 #include "quality/jacobian.h"
+#include "quality/move_gate.h"
 #include "smooth/csr.h"
 #include "smooth/pinned_vertices.h"
 #include "smooth/quality_optimisation.h"
@@ -218,20 +219,15 @@ class CreaseFit {
   bool pull(uint32_t v, const Sample& s, double sample_distance) {
     const Vec3 start = m_.vertices[v];
     double allowed = -1;  // max(tau_r, v's distance to its surface), computed when first needed
-    std::vector<double> bound, condition_bound, ratio_bound;  // per hex around v, computed when first needed
-    auto compute_bounds = [&] {
-      for (uint32_t i = hexes_.start[v]; i < hexes_.start[v + 1]; ++i) {
-        const HexPoints x = hex_points(m_, hexes_.items[i]);
-        bound.push_back(std::min(quality_[hexes_.items[i]], std::max(options_.min_quality, mesh_minimum_)));
-        condition_bound.push_back(std::max(condition_number(x), max_condition_));
-        ratio_bound.push_back(std::max(edge_ratio(x), max_edge_ratio_));
-      }
-    };
+    // Each hex around v may drop to min(its value, max(min_quality, the mesh's minimum)), then to the mesh's
+    // minimum; its condition number and edge ratio may not rise above max(its value, the mesh's maximum).
+    MoveGate gate(m_, GateRule{options_.min_quality > 0, std::max(options_.min_quality, mesh_minimum_),
+                               max_condition_, max_edge_ratio_});
     const std::vector<Vec3> goals = targets(v, s);
     for (int tier = 0; tier < 2; ++tier) {
       if (tier == 1) {
-        if (bound.empty() || !(options_.min_quality > mesh_minimum_)) break;  // else the first tier had this bound
-        for (double& b : bound) b = std::min(b, mesh_minimum_);
+        if (!gate.watching() || !(options_.min_quality > mesh_minimum_)) break;  // else the first tier had this bound
+        gate.relax(mesh_minimum_);
       }
       for (const Vec3& goal : goals) {
         double t = 1;
@@ -244,9 +240,9 @@ class CreaseFit {
             if (allowed < 0) allowed = std::max(tau_, surface_distance(v, start));
             if (surface_distance(v, p) > allowed) continue;
           }
-          if (bound.empty()) compute_bounds();
+          if (!gate.watching()) gate.watch(hexes_.of(v).first, hexes_.of(v).second);
           m_.vertices[v] = p;
-          if (admissible(v, bound, condition_bound, ratio_bound)) {
+          if (gate.passes()) {
             ++(k == 0 ? stats_.moves_full : stats_.moves_partial);
             update_quality(v);
             return true;
@@ -261,18 +257,6 @@ class CreaseFit {
   void update_quality(uint32_t v) {
     for (uint32_t i = hexes_.start[v]; i < hexes_.start[v + 1]; ++i)
       quality_[hexes_.items[i]] = scaled_jacobian(hex_points(m_, hexes_.items[i]));
-  }
-
-  bool admissible(uint32_t v, const std::vector<double>& bound, const std::vector<double>& condition_bound,
-                  const std::vector<double>& ratio_bound) const {
-    for (uint32_t i = hexes_.start[v]; i < hexes_.start[v + 1]; ++i) {
-      const HexPoints x = hex_points(m_, hexes_.items[i]);
-      const uint32_t k = i - hexes_.start[v];
-      if (!corners_positive_exact(x)) return false;
-      if (options_.min_quality > 0 && scaled_jacobian(x) < bound[k]) return false;
-      if (condition_number(x) > condition_bound[k] || edge_ratio(x) > ratio_bound[k]) return false;
-    }
-    return true;
   }
 
   HexMesh& m_;

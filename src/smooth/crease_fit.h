@@ -11,7 +11,8 @@
 // corner when the sample is one; otherwise the vertex's nearest point of the creases, then the sample) such that
 //   - the sample gets strictly closer to the interface edges at the vertex,
 //   - the vertex stays within max(tau_r, its distance before) of its surface (the accuracy bound keeps holding),
-//   - every hex around the vertex keeps all 8 corner determinants positive (exact orient3d on the new doubles),
+//   - every hex around the vertex stays certified valid (the move gate, quality/move_gate.h: det J > 0 on the
+//     whole hex, exact),
 //     a scaled Jacobian of at least min(its value before, max(min_quality, m)) with m the mesh's current minimum,
 //     or, when no move passes that, at least min(its value before, m), and a condition number and an edge ratio
 //     of at most max(its value before, the mesh's maximum before the fit) (the scaled Jacobian alone lets a hex
@@ -24,7 +25,7 @@
 // minimum scaled Jacobian or raises its maximum condition number or edge ratio, by construction. Box vertices,
 // hanging nodes and their masters stay. A moved vertex is tagged Edge (Corner at a feature corner).
 //
-// Arithmetic: positions, distances and the quality bounds in floating point; the positivity gate exact.
+// Arithmetic: positions, distances and the quality bounds in floating point; the validity gate exact.
 // Deterministic: sequential over the samples in order (objects, then the canonical segment order); the
 // optimisation is sequential too; the result does not depend on the thread count.
 #pragma once

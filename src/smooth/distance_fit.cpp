@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "quality/jacobian.h"
+#include "quality/move_gate.h"
 #include "smooth/csr.h"
 #include "smooth/pinned_vertices.h"
 #include "smooth/quality_optimisation.h"
@@ -90,13 +91,12 @@ class DistanceFit {
     if (!(before > tolerance_)) return 0;
     // First each hex may drop to min(its value, the floor); when no move passes, to the mesh's minimum before
     // the fit (so that minimum still cannot decrease).
-    std::vector<double> bound;
-    for (uint32_t i = start_[v]; i < start_[v + 1]; ++i)
-      bound.push_back(std::min(scaled_jacobian(hex_points(m_, items_[i])), options_.min_quality));
+    MoveGate gate(m_, rule());
+    gate.watch(items_.begin() + start_[v], items_.begin() + start_[v + 1]);
     for (int tier = 0; tier < 2; ++tier) {
       if (tier == 1) {
         if (!(options_.min_quality > 0)) break;
-        for (double& b : bound) b = std::min(b, mesh_minimum_);
+        gate.relax(mesh_minimum_);
       }
       for (const Vec3& goal : targets(v)) {
         double t = 1;
@@ -104,7 +104,7 @@ class DistanceFit {
           const Vec3 p = start + t * (goal - start);
           if (!(distance(v, p) < before)) continue;
           m_.vertices[v] = p;
-          if (admissible(v, bound)) {
+          if (gate.passes()) {
             ++(k == 0 ? stats_.moves_full : stats_.moves_partial);
             return 1;
           }
@@ -234,12 +234,14 @@ class DistanceFit {
     std::vector<double> weights;
     std::vector<Vec3> start;
     std::vector<double> limit;       // per vertex: the largest distance to its surface allowed after (v: none)
-    std::vector<uint32_t> hexes;     // around any of them, ascending
-    std::vector<double> bound;       // per hex
+    MoveGate gate;                   // the hexes around any of them, ascending
   };
 
+  // Each hex may drop to min(its value before, min_quality) (min_quality 0: validity only).
+  GateRule rule() const { return GateRule{options_.min_quality > 0, options_.min_quality}; }
+
   // Moves v and one group, v by the largest fraction t of the way to one of its targets that brings it closer and
-  // each group vertex by its weight times that, such that every hex around a moved vertex stays positive (exact)
+  // each group vertex by its weight times that, such that every hex around a moved vertex stays certified valid
   // with a scaled Jacobian of at least min(its value before, min_quality) (then also min with the mesh's minimum
   // before the fit), and every moved interface vertex of the group ends within max(tolerance, its distance
   // before) of its surface. Largest t first over all groups, then group order. 1 when it moved.
@@ -254,8 +256,7 @@ class DistanceFit {
     for (int tier = 0; tier < 2; ++tier) {
       if (tier == 1) {
         if (!(options_.min_quality > 0)) break;
-        for (GroupMove& mv : moves)
-          for (double& b : mv.bound) b = std::min(b, mesh_minimum_);
+        for (GroupMove& mv : moves) mv.gate.relax(mesh_minimum_);
       }
       for (const Vec3& goal : targets(v)) {
         double t = 1;
@@ -274,7 +275,8 @@ class DistanceFit {
   }
 
   GroupMove prepare(uint32_t v, const Group& group) const {
-    GroupMove mv;
+    GroupMove mv{{}, {}, {}, {}, MoveGate(m_, rule())};
+    std::vector<uint32_t> hexes;
     mv.vertices.push_back(v);
     mv.vertices.insert(mv.vertices.end(), group.vertices.begin(), group.vertices.end());
     mv.weights.push_back(1.0);
@@ -283,12 +285,11 @@ class DistanceFit {
       mv.start.push_back(m_.vertices[w]);
       const bool on_interface = iface_.vertex_object[w] >= 0;
       mv.limit.push_back(w == v || !on_interface ? INFINITY : std::max(tolerance_, distance(w, m_.vertices[w])));
-      for (uint32_t i = start_[w]; i < start_[w + 1]; ++i) mv.hexes.push_back(items_[i]);
+      for (uint32_t i = start_[w]; i < start_[w + 1]; ++i) hexes.push_back(items_[i]);
     }
-    std::sort(mv.hexes.begin(), mv.hexes.end());
-    mv.hexes.erase(std::unique(mv.hexes.begin(), mv.hexes.end()), mv.hexes.end());
-    for (uint32_t e : mv.hexes)
-      mv.bound.push_back(std::min(scaled_jacobian(hex_points(m_, e)), options_.min_quality));
+    std::sort(hexes.begin(), hexes.end());
+    hexes.erase(std::unique(hexes.begin(), hexes.end()), hexes.end());
+    mv.gate.watch(std::move(hexes));
     return mv;
   }
 
@@ -298,24 +299,12 @@ class DistanceFit {
     for (size_t i = 0; i < mv.vertices.size(); ++i) m_.vertices[mv.vertices[i]] = mv.start[i] + mv.weights[i] * step;
     for (size_t i = 1; i < mv.vertices.size() && ok; ++i)
       ok = !(distance(mv.vertices[i], m_.vertices[mv.vertices[i]]) > mv.limit[i]);
-    for (size_t i = 0; i < mv.hexes.size() && ok; ++i) {
-      const HexPoints x = hex_points(m_, mv.hexes[i]);
-      ok = corners_positive_exact(x) && !(options_.min_quality > 0 && scaled_jacobian(x) < mv.bound[i]);
-    }
+    ok = ok && mv.gate.passes();
     if (!ok)
       for (size_t i = 0; i < mv.vertices.size(); ++i) m_.vertices[mv.vertices[i]] = mv.start[i];
     else
       group_moved_.insert(group_moved_.end(), mv.vertices.begin(), mv.vertices.end());
     return ok;
-  }
-
-  bool admissible(uint32_t v, const std::vector<double>& bound) const {
-    for (uint32_t i = start_[v]; i < start_[v + 1]; ++i) {
-      const HexPoints x = hex_points(m_, items_[i]);
-      if (!corners_positive_exact(x)) return false;
-      if (options_.min_quality > 0 && scaled_jacobian(x) < bound[i - start_[v]]) return false;
-    }
-    return true;
   }
 
   HexMesh& m_;

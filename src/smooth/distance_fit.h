@@ -8,13 +8,14 @@
 // Here each such vertex v goes to the largest fraction t in {1, 1/2, ..., 1/64} of the way to a target (tried in
 // order: for a corner-tagged vertex the nearest input corner, for a feature vertex the nearest point of the
 // input's feature curves, for every vertex the nearest point of its surface) that brings v closer to its surface
-// and for which every hex around v keeps all 8 corner determinants positive (exact orient3d on the new doubles)
+// and for which every hex around v stays certified valid (the move gate, quality/move_gate.h: det J > 0 on the
+// whole hex, exact)
 // and a scaled Jacobian of at least min(its value before, min_quality); when no fraction passes, at least the
 // mesh's minimum before the fit. So no hex inverts, the mesh's minimum scaled Jacobian does not decrease, and v
 // only gets closer to its surface (a group move's other interface vertices stay within max(tolerance, before)).
 //
 // Group moves (group_moves): a vertex still far after those passes moves with neighbours, by the same rule (the
-// largest fraction towards a target that brings it closer; every hex around a moved vertex positive, exact, with a
+// largest fraction towards a target that brings it closer; every hex around a moved vertex certified valid, with a
 // scaled Jacobian of at least min(before, min_quality), then at least the mesh's minimum before the fit), each
 // neighbour by a weight times v's displacement: each edge neighbour alone, the vertices of v's hexes of one
 // region, all of v's hexes, then two and three rings of hexes with weights falling linearly. A moved interface
@@ -28,7 +29,7 @@
 // Which vertices: interface vertices that are neither on the domain box nor hanging nodes or their masters.
 // Sequential in vertex order, `passes` times (a move can free a neighbour's): deterministic, independent of the
 // thread count.
-// Arithmetic: positions, distances and the quality bound in floating point; the positivity gate exact.
+// Arithmetic: positions, distances and the quality bound in floating point; the validity gate exact.
 #pragma once
 #include <cstdint>
 #include <vector>

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "quality/jacobian.h"
+#include "quality/move_gate.h"
 #include "smooth/csr.h"
 #include "smooth/pinned_vertices.h"
 #include "smooth/surface_projection.h"
@@ -129,12 +130,6 @@ class Optimiser {
     return count ? sum / count : 0;
   }
 
-  bool incident_hexes_positive(uint32_t v) const {
-    for (uint32_t i = start_[v]; i < start_[v + 1]; ++i)
-      if (!corners_positive_exact(hex_points(m_, items_[i]))) return false;
-    return true;
-  }
-
   // The distance from p to the creases of v's object (INFINITY beyond the curves' radius).
   double crease_distance(uint32_t v, const Vec3& p) const {
     Vec3 q;
@@ -176,37 +171,18 @@ class Optimiser {
     return best > f0 ? best - f0 : 0;
   }
 
-  // Moves v to its best position when that raises the minimum of its hexes and keeps them positive (exact).
+  // Moves v to its best position when that raises the minimum of its hexes (the search decided it, in floating
+  // point) and the gate passes: every hex stays certified valid, within the shape caps when they are set.
   int improve(uint32_t v) {
     const Vec3 start = m_.vertices[v];
     Vec3 p;
     if (!(best_move(v, p) > 0)) return 0;
-    const std::vector<std::array<double, 2>> caps = shape_caps(v);
+    MoveGate gate(m_, GateRule{false, 0, options_.max_condition, options_.max_edge_ratio});
+    gate.watch(items_.begin() + start_[v], items_.begin() + start_[v + 1]);
     m_.vertices[v] = p;
-    if (incident_hexes_positive(v) && within_caps(v, caps)) return 1;
+    if (gate.passes()) return 1;
     m_.vertices[v] = start;
     return 0;
-  }
-
-  // Per hex around v: the largest condition number and edge ratio it may end with (empty: no caps).
-  std::vector<std::array<double, 2>> shape_caps(uint32_t v) const {
-    std::vector<std::array<double, 2>> caps;
-    if (!(options_.max_condition > 0 || options_.max_edge_ratio > 0)) return caps;
-    for (uint32_t i = start_[v]; i < start_[v + 1]; ++i) {
-      const HexPoints x = hex_points(m_, items_[i]);
-      caps.push_back({options_.max_condition > 0 ? std::max(condition_number(x), options_.max_condition) : INFINITY,
-                      options_.max_edge_ratio > 0 ? std::max(edge_ratio(x), options_.max_edge_ratio) : INFINITY});
-    }
-    return caps;
-  }
-
-  bool within_caps(uint32_t v, const std::vector<std::array<double, 2>>& caps) const {
-    if (caps.empty()) return true;
-    for (uint32_t i = start_[v]; i < start_[v + 1]; ++i) {
-      const HexPoints x = hex_points(m_, items_[i]);
-      if (condition_number(x) > caps[i - start_[v]][0] || edge_ratio(x) > caps[i - start_[v]][1]) return false;
-    }
-    return true;
   }
 
   HexMesh& m_;

@@ -7,16 +7,16 @@
 // sweep) to raise the minimum scaled Jacobian of the hexes around it: a pattern search over the 6 axis directions
 // and the numerical gradient of the worst incident hex, with steps of 1/4 down to 1/32 of the vertex's mean edge
 // length (the first step length with an improving direction is taken). A move is kept only when the minimum over
-// the incident hexes strictly rises and every incident hex keeps all 8 corner determinants positive, decided
-// exactly (orient3d on the new doubles). So the mesh's minimum scaled Jacobian never decreases and no hex
-// inverts, by construction. (A Jacobi variant, independent sets of winning moves, was measured: order-free, but
-// fandisk level 6 stopped at 0.224 against 0.309 and took twice as long.)
+// the incident hexes strictly rises and every incident hex stays certified valid (the move gate,
+// quality/move_gate.h: det J > 0 on the whole hex, exact). So the mesh's minimum scaled Jacobian never decreases
+// and no hex inverts, by construction. (A Jacobi variant, independent sets of winning moves, was measured:
+// order-free, but fandisk level 6 stopped at 0.224 against 0.309 and took twice as long.)
 //
 // Which vertices move: volume vertices freely; smooth interface vertices (tag Smooth) are projected back onto their
 // object's surface after the move (the interface keeps conforming); domain-box vertices, tagged feature vertices,
 // hanging nodes and their masters stay where they are (so I-VOL, the features and I-HANG are untouched).
 //
-// Arithmetic: positions and the objective in floating point; the positivity gate exact. Deterministic and
+// Arithmetic: positions and the objective in floating point; the validity gate exact. Deterministic and
 // independent of the thread count (sequential over a sorted list), but the order follows hex and vertex numbers,
 // so an input with its axes swapped gets the mirrored combinatorics with slightly different positions.
 #pragma once

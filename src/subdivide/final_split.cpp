@@ -8,11 +8,12 @@
 
 #include "core/error.h"
 #include "core/flat_map.h"
-#include "exact/predicates.h"
+#include "quality/move_gate.h"
 #include "subdivide/boundary_cell.h"
 #include "subdivide/centre_search.h"
 #include "subdivide/mc33_cases.h"
 #include "subdivide/midpoint_subdivision.h"
+#include "transition/emission.h"
 
 namespace hexref {
 
@@ -54,14 +55,6 @@ struct Quad4Hash {
     return mix64((uint64_t(q[0]) << 32 | q[1]) ^ mix64(uint64_t(q[2]) << 32 | q[3]));
   }
 };
-
-bool hex_positive(const std::vector<Vec3>& x, const Hex& h) {
-  for (int c = 0; c < 8; ++c) {
-    const auto& n = kCornerNeighbours[c];
-    if (exact::orient3d(x[h[c]], x[h[n[0]]], x[h[n[1]]], x[h[n[2]]]) != Sign::Positive) return false;
-  }
-  return true;
-}
 
 class MeshAssembler {
  public:
@@ -140,7 +133,7 @@ class MeshAssembler {
       if (cell.boundary && cell.level == tree_.leaf_level()) ++stats_.hidden_boundary_cells;
       ++plain_case_cells_;  // added to stats_.cases["0"] at the end (one map update, not one per cell)
       if (options_.merge_interior && !cell.boundary && neighbours_same_level(cell)) keep_whole(cell, corner, region[0]);
-      else plain_split(cell, region[0]);
+      else if (!transition_split(cell, region[0])) plain_split(cell, region[0]);
       return;
     }
     cut_split(cell, corner, region);
@@ -536,6 +529,18 @@ class MeshAssembler {
     add_hex(hex, region, cell.level);
   }
 
+  // A one-region leaf next to finer leaves: its conforming template (src/transition/), no hanging nodes.
+  bool transition_split(const Cell& cell, int region) {
+    if (!options_.transitions) return false;
+    const transition::PlacedTemplate* placed = options_.transitions->at(static_cast<int32_t>(&cell - tree_.cells().data()));
+    if (!placed) return false;
+    transition::emit_template(*placed, tree_, cell,
+                              {[&](LatticeIndex p) { return lattice_vertex(cell.block, p); },
+                               [&](const Vec3& p) { return add_vertex(p); },
+                               [&](const Hex& h) { add_hex(h, region, cell.level + 1); }});
+    return true;
+  }
+
   void plain_split(const Cell& cell, int region) {
     const uint32_t h = tree_.size_of(cell) / 2;
     ++stats_.plain_cells;
@@ -704,10 +709,15 @@ class MeshAssembler {
     points.centre = add_vertex(average(all));
     std::vector<Hex> hexes;
     midpoint_subdivide(poly, points, hexes);
-    if (!std::all_of(hexes.begin(), hexes.end(), [&](const Hex& h) { return hex_positive(mesh_.vertices, h); })) {
+    // The piece's hexes must be certified valid (the move gate's predicate: det J > 0 inside, not only at the
+    // corners); else the centre is searched for, and a piece still not valid is counted (the pipeline raises).
+    auto all_valid = [&] {
+      return std::all_of(hexes.begin(), hexes.end(), [&](const Hex& h) { return hex_valid(mesh_.vertices, h); });
+    };
+    if (!all_valid()) {
       ++stats_.centre_retries;
       search_centre(hexes, mesh_.vertices, points.centre);
-      if (!std::all_of(hexes.begin(), hexes.end(), [&](const Hex& h) { return hex_positive(mesh_.vertices, h); })) {
+      if (!all_valid()) {
         ++stats_.inverted_pieces;
         ++stats_.inverted_piece_cases[case_name];
       }

@@ -13,8 +13,10 @@
 #include <unordered_map>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "exact/predicates.h"
 #include "octree/surface_index.h"
+#include "quality/move_gate.h"
 #include "tet2hex/tetgen_exit.h"
 
 namespace hexref {
@@ -296,6 +298,21 @@ Vec3 mean_of(std::initializer_list<Vec3> pts) {
   return out;
 }
 
+// Each hex is an affine image of the one of the reference tet (valid: det J > 0 inside), up to the rounding of the
+// derived points, so it is certified valid unless its tet is nearly flat; the move gate's predicate says so, and
+// the first hex it refuses is an invariant violation (never a mesh with a hex inverted inside).
+void check_certified(const HexMesh& mesh) {
+  std::vector<char> bad(mesh.hexes.size(), 0);
+  parallel_for(size_t(0), mesh.hexes.size(), [&](size_t e) { bad[e] = !hex_valid(mesh.vertices, mesh.hexes[e]); });
+  const auto it = std::find(bad.begin(), bad.end(), 1);
+  if (it == bad.end()) return;
+  const size_t e = static_cast<size_t>(it - bad.begin());
+  throw Error(ErrorKind::InvariantViolated,
+              "tet2hex: hex " + std::to_string(e) + " (of tet " + std::to_string(e / 4) +
+                  ") is not certified valid (det J <= 0 somewhere inside)",
+              {}, {static_cast<int64_t>(e)});
+}
+
 struct FaceKey {
   uint32_t a, b, c;
   bool operator==(const FaceKey& o) const { return a == o.a && b == o.b && c == o.c; }
@@ -353,6 +370,7 @@ HexMesh tets_to_hexes(const TetMesh& tets) {
       out.region.push_back(tets.region.empty() ? 0 : tets.region[t]);
     }
   }
+  check_certified(out);
   return out;
 }
 
