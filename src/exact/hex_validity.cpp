@@ -70,11 +70,11 @@ T at_half_steps(const T& a, const T& b, int t) { return t == 0 ? a : t == 2 ? b 
 // det J on the grid {0, 1/2, 1}^3, index idx(a, b, c) for (a/2, b/2, c/2). x_u depends on (v, w) only (it is
 // bilinear in them), x_v on (u, w), x_w on (u, v): 9 vectors each, from the 4 edge vectors of each direction.
 template <class N>
-std::array<N, 27> grid_values(const Corners& x) {
+std::array<N, 27> grid_values(const std::array<V3<N>, 8>& x) {
   V3<N> p[2][2][2];
   for (int i = 0; i < 2; ++i)
     for (int j = 0; j < 2; ++j)
-      for (int k = 0; k < 2; ++k) p[i][j][k] = lift<N>(x[kVtk[i][j][k]]);
+      for (int k = 0; k < 2; ++k) p[i][j][k] = x[kVtk[i][j][k]];
   V3<N> du[2][2], dv[2][2], dw[2][2];
   for (int s = 0; s < 2; ++s)
     for (int t = 0; t < 2; ++t) {
@@ -94,6 +94,13 @@ std::array<N, 27> grid_values(const Corners& x) {
     for (int b = 0; b < 3; ++b)
       for (int c = 0; c < 3; ++c) f[idx(a, b, c)] = triple(xu[b][c], xv[a][c], xw[a][b]);
   return f;
+}
+
+template <class N>
+std::array<N, 27> grid_values(const Corners& x) {
+  std::array<V3<N>, 8> lifted;
+  for (int c = 0; c < 8; ++c) lifted[c] = lift<N>(x[c]);
+  return grid_values(lifted);
 }
 
 // Grid values to Bernstein coefficients of degree (2,2,2), in place: (f0, f_half, f1) -> (f0, 2 f_half -

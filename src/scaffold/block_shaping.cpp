@@ -11,6 +11,8 @@
 #include "core/parallel.h"
 #include "invariants/mesh_invariants.h"
 #include "quality/jacobian.h"
+#include "quality/move_gate.h"
+#include "scaffold/scaffold_checks.h"
 #include "scaffold/block_quality.h"
 
 namespace hexref::scaffold {
@@ -69,7 +71,8 @@ class Shaper {
   std::vector<std::array<bool, 3>> free_;
   std::vector<double> quality_;
 
-  // The blocks around v with v at p: their smallest quality, or -2 when a corner is not positive (exact). Stops
+  // The blocks around v with v at p: their smallest quality, or -2 when one is not certified valid (the move
+  // gate's predicate: det J > 0 on the whole block, exact). Stops
   // at the first block not above `bound` (returning its quality): such a move cannot be the best one.
   double around(uint32_t v, const Vec3& p, double bound) const {
     double worst = 2;
@@ -79,7 +82,7 @@ class Shaper {
       worst = std::min(worst, q);
     }
     for (uint32_t i = start_[v]; i < start_[v + 1]; ++i)
-      if (!corners_positive_exact(moved(items_[i], v, p))) return -2;
+      if (!hex_valid(moved(items_[i], v, p))) return -2;
     return worst;
   }
 
@@ -158,10 +161,10 @@ BlockShapingStats shape_blocks(HexMesh& blocks, const Box3& domain, double targe
 MeshingBlocks meshing_blocks(const ExactScaffold& scaffold, const Box3& domain, const ShapingProgress& progress) {
   MeshingBlocks out;
   out.blocks = to_hex_mesh(scaffold);
-  out.rounded_jacobians = check_jacobians(out.blocks);
+  out.rounded_jacobians = check_block_corners(out.blocks);
   if (!out.rounded_jacobians.ok()) return out;
   out.shaping = shape_blocks(out.blocks, domain, kBlockShapingTarget, kBlockShapingSweeps, progress);
-  out.shaped_jacobians = check_jacobians(out.blocks);  // the shaping's gate, checked again as the stage's invariant
+  out.shaped_jacobians = check_jacobians(out.blocks);  // the certificate: the shaping's gate, checked as the stage's invariant
   if (!out.shaped_jacobians.ok()) return out;
   out.quality = check_block_quality(out.blocks);
   return out;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "quality/jacobian.h"
 #include "exact/ray_parity.h"
 #include "invariants/mesh_invariants.h"
 #include "scaffold/sample_partition.h"
@@ -259,7 +260,7 @@ VoronoiScaffold build_voronoi_scaffold(const std::vector<SurfaceObject>& objects
         if (r.object != out.sites[c].object) continue;
         const SurfaceMesh& m = objects[r.object].mesh;
         const Tri& t = m.triangles[r.triangle];
-        if (orient(site, to_q(m.vertices[t[0]]), to_q(m.vertices[t[1]]), to_q(m.vertices[t[2]])) <= 0) {
+        if (orient(site, to_q(m.vertices[t[0]]), to_q(m.vertices[t[1]]), to_q(m.vertices[t[2]])) != Sign::Positive) {
           failures.push_back({c, r.object, r.triangle, false});
           star_failure = true;
           break;
@@ -278,12 +279,11 @@ VoronoiScaffold build_voronoi_scaffold(const std::vector<SurfaceObject>& objects
       // The scaffold is written in doubles: a corner positive only in rationals (a nearly flat cell vertex) would
       // invert there, so the rounded hexes are checked too (exact orient on the doubles) and the sites perturbed.
       const HexMesh rounded_mesh = to_hex_mesh(out.scaffold);
-      const InvariantReport rounded = check_jacobians(rounded_mesh);
+      const InvariantReport rounded = check_block_corners(rounded_mesh);
       if (rounded.ok()) break;
       std::vector<bool> inverted(out.sites.size(), false);  // the cells owning an inverted hex
-      const HexCertificates certificates = certify_hexes(rounded_mesh);
-      for (size_t h = 0; h < certificates.validity.size(); ++h)
-        if (!certificates.valid(h)) inverted[out.scaffold.cell[h]] = true;
+      for (size_t h = 0; h < rounded_mesh.hexes.size(); ++h)
+        if (!corners_positive_exact(hex_points(rounded_mesh, h))) inverted[out.scaffold.cell[h]] = true;
       if (rounding_perturbations == options.max_perturbations)
         throw Error(ErrorKind::ScaffoldFailed, "radial scaffold (S20): " + std::to_string(rounded.violations) +
                                                    " hex corners invert when rounded to doubles after " +

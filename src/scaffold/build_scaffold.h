@@ -32,7 +32,7 @@ namespace hexref::scaffold {
 struct ScaffoldOptions {
   int max_sites = 400;
   int max_sample_rounds = 10;
-  int max_perturbations = 4;
+  int max_perturbations = 8;
   std::function<void(const std::string&)> progress;  // optional: one line per stage and iteration
 };
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/hex_mesh.h"
+#include "quality/jacobian.h"
 
 namespace hexref::scaffold {
 
@@ -102,11 +103,21 @@ InvariantReport check_scaffold_jacobians(const ExactScaffold& s) {
     for (int i = 0; i < 8; ++i) {
       ++r.checked;
       const auto& n = kCornerNeighbours[i];
-      if (orient(s.points[x[i]], s.points[x[n[0]]], s.points[x[n[1]]], s.points[x[n[2]]]) <= 0) {
+      if (orient(s.points[x[i]], s.points[x[n[0]]], s.points[x[n[1]]], s.points[x[n[2]]]) != Sign::Positive) {
         r.add_violation(static_cast<int64_t>(h), "hex " + std::to_string(h) + " corner " + std::to_string(i));
         break;
       }
     }
+  }
+  return r;
+}
+
+InvariantReport check_block_corners(const HexMesh& blocks) {
+  InvariantReport r{"I-JAC", "every corner determinant of every scaffold block rounded to doubles is positive (exact)", 0, 0, {}};
+  for (size_t h = 0; h < blocks.hexes.size(); ++h) {
+    ++r.checked;
+    if (!corners_positive_exact(hex_points(blocks, h)))
+      r.add_violation(static_cast<int64_t>(h), "block " + std::to_string(h) + ": a corner determinant <= 0");
   }
   return r;
 }

@@ -9,7 +9,9 @@
 
 #include "examples/generators.h"
 #include "invariants/mesh_invariants.h"
+#include "scaffold/block_shaping.h"
 #include "scaffold/build_scaffold.h"
+#include "scaffold/scaffold_checks.h"
 #include "scaffold/scaffold_output.h"
 #include "scaffold/site_acceptance.h"
 #include "scaffold_support.h"
@@ -77,8 +79,10 @@ TEST(SiteChoice, CoarseThickToriBuildWithEveryInvariant) {
   EXPECT_TRUE(check_site_separation(objects, s.diagram, s.sites).ok());
   EXPECT_TRUE(check_star(objects, s.diagram, s.sites, s.scaffold.centres).ok());
   for (const Site& site : s.sites) EXPECT_EQ(site_region(objects, site.position), site.exterior ? -1 : site.object);
-  // The scaffold rounded to doubles (what is written and what the meshing uses) keeps every corner positive.
-  EXPECT_TRUE(check_jacobians(to_hex_mesh(s.scaffold)).ok());
+  // The scaffold rounded to doubles keeps every corner positive; once shaped (what the meshing uses) every block
+  // is certified valid on the whole block.
+  EXPECT_TRUE(check_block_corners(to_hex_mesh(s.scaffold)).ok());
+  EXPECT_TRUE(meshing_blocks(s.scaffold, domain_of(objects), {}).shaped_jacobians.ok());
   EXPECT_GE(s.stats.sites_per_object[0], 3);  // a torus is never star-shaped from one point
 }
 
@@ -91,7 +95,11 @@ TEST(SiteChoice, ToriAcrossANarrowGapBuildWithEveryInvariant) {
   EXPECT_TRUE(check_site_separation(objects, s.diagram, s.sites).ok());
   EXPECT_TRUE(check_star(objects, s.diagram, s.sites, s.scaffold.centres).ok());
   for (const Site& site : s.sites) EXPECT_EQ(site_region(objects, site.position), site.exterior ? -1 : site.object);
-  EXPECT_TRUE(check_jacobians(to_hex_mesh(s.scaffold)).ok());
+  EXPECT_TRUE(check_block_corners(to_hex_mesh(s.scaffold)).ok());
+  // The raw radial blocks may be invalid inside (measured: one here, det J = -1.2e-6 near an edge, with every
+  // corner positive); the shaping must leave every block certified valid.
+  const MeshingBlocks blocks = meshing_blocks(s.scaffold, domain_of(objects), {});
+  EXPECT_TRUE(blocks.shaped_jacobians.ok()) << (blocks.shaped_jacobians.examples.empty() ? "" : blocks.shaped_jacobians.examples[0].detail);
   EXPECT_LT(s.sites.size(), 100u);
   // The report counts the cells whose centre sees the patch from outside its object (none here: the C-SEP' split
   // is what this input needed).
