@@ -81,7 +81,6 @@ int cmd_check(const std::vector<std::string>& argv) {
     nlohmann::json inv = nlohmann::json::array();
     for (const auto& r : result.invariants) {
       nlohmann::json one = invariant_json(r);
-      one["severity"] = severity_name(r.severity);
       one["fails"] = r.fails(result.strict);
       inv.push_back(one);
     }

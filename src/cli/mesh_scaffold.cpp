@@ -72,6 +72,16 @@ int mesh_stop_after_scaffold(const Args& args, const LoadedInput& input, const s
     for (const auto& r : s.invariants) inv.push_back(invariant_json(r));
     section["invariants"] = inv;
   }
+  // What is written is what the meshing would use: the blocks rounded and shaped, each certified valid.
+  HexMesh blocks = scaffold::to_hex_mesh(s.scaffold);
+  bool ok = s.ok();
+  if (voronoi && ok) {
+    const scaffold::MeshingBlocks m = scaffold::meshing_blocks(s.scaffold, pin.domain, {});
+    section["rounded_jacobians"] = invariant_json(m.rounded_jacobians);
+    section["shaped_jacobians"] = invariant_json(m.shaped_jacobians);
+    ok = m.rounded_jacobians.ok() && m.shaped_jacobians.ok();
+    blocks = m.blocks;
+  }
   const nlohmann::json report = {{"command", "mesh"},
                                  {"objects", objects_json(input, notes)},
                                  {"domain", {{"lo", {pin.domain.lo.x, pin.domain.lo.y, pin.domain.lo.z}},
@@ -80,10 +90,10 @@ int mesh_stop_after_scaffold(const Args& args, const LoadedInput& input, const s
                                  {"scaffold", section}};
   if (args.has("--report"))
     write_file_atomically(*args.value("--report"), [&](std::FILE* f) { std::fputs((report.dump(2) + "\n").c_str(), f); });
-  if (s.ok() || args.has("--keep-invalid")) {
+  if (ok || args.has("--keep-invalid")) {
     std::vector<int32_t> object;
     for (int32_t c : s.scaffold.cell) object.push_back(voronoi ? s.sites[c].object + 1 : 0);
-    scaffold::write_scaffold_vtu(*args.value("-o"), scaffold::to_hex_mesh(s.scaffold), s.scaffold.cell, object);
+    scaffold::write_scaffold_vtu(*args.value("-o"), blocks, s.scaffold.cell, object);
   }
   std::printf("hexref mesh: %s scaffold: %zu sites, %zu cells, %zu hexes, %zu points\n", voronoi ? "voronoi" : "cuboid",
               s.sites.size(), voronoi ? s.diagram.cells.size() : size_t{1}, s.scaffold.hexes.size(), s.scaffold.points.size());
@@ -93,7 +103,7 @@ int mesh_stop_after_scaffold(const Args& args, const LoadedInput& input, const s
                 r.description.c_str());
     for (const auto& e : r.examples) std::printf("  %s\n", e.detail.c_str());
   }
-  if (!s.ok()) {
+  if (!ok) {
     std::printf("%s\n", args.has("--keep-invalid") ? "scaffold written although invariants failed (--keep-invalid)"
                                                    : "no scaffold written: invariants failed (see above; --keep-invalid writes it)");
     return 1;

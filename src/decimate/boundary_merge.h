@@ -7,8 +7,8 @@
 //
 // Runs after smoothing, as in the paper, so the hanging nodes are moved onto their edge midpoints; a merge is
 // kept only when that move and the merged hex pass the smoother's gate (spec/smoothing.md, S59):
-//   - every hex touched (the merged one, and each hex around a moved node) has all 8 corner determinants > 0
-//     (exact orient3d) and a scaled Jacobian >= min(its value before, max(min_quality, the mesh minimum before
+//   - every hex touched (the merged one, and each hex around a moved node) is certified valid (det J > 0 on the
+//     whole hex: the move gate, quality/move_gate.h) and has a scaled Jacobian >= min(its value before, max(min_quality, the mesh minimum before
 //     merging)), the merged hex's "before" being the smaller of its two parts': merging never lowers the mesh's
 //     minimum scaled Jacobian and never inverts a hex;
 //   - every moved node on an interface stays within the tolerance of the surfaces (exact comparison);
@@ -21,7 +21,7 @@
 // adaptive 2:1 constraints) are not merged.
 // Greedy and single pass, in ascending (angle, smaller hex id, larger hex id) order: deterministic.
 //
-// Arithmetic: exact orient3d for positivity, exact distance comparison for the tolerance; normals, angles,
+// Arithmetic: the exact hex certificate for validity, exact distance comparison for the tolerance; normals, angles,
 // scaled Jacobians and volumes in floating point (measurements and thresholds, not topological decisions).
 #pragma once
 #include <cstdint>

@@ -6,7 +6,7 @@
 //   object's interface edges inside the tube of radius 1.5 tau around the crease, an edge (a, b) costing
 //   |a - b| (1 + 4 (d(a) + d(b)) / (2 tau)) with d the distance to the crease, so the path hugs it;
 //   the chain moves as a whole, each vertex to its closest point on the crease (the ends: onto the crease's end
-//   points); then every moved vertex of a hex that inverted (exact orient3d) or fell below min(its scaled Jacobian
+//   points); then every moved vertex of a hex that is not certified valid (the move gate, quality/move_gate.h) or fell below min(its scaled Jacobian
 //   before, quality_floor) is put back, until no hex is bad (one vertex at a time would kink the chain).
 // The result replaces the band tags for the smoothing: Edge on chain vertices, Corner on chain ends that are
 // feature corners, Smooth elsewhere; the crease rule then slides chain vertices along their crease.

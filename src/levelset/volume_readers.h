@@ -36,8 +36,5 @@ std::vector<double> decode_samples(const std::string& bytes, size_t offset, Samp
 // zlib or gzip stream (detected from its header) to bytes; Garbage when the stream is corrupt or does not give
 // exactly `expected` bytes (expected < 0: any length).
 std::string inflate_bytes(const std::string& compressed, int64_t expected, const std::string& file);
-// Base64 decoded quantum by quantum, so concatenated encodings (VTK encodes a header and its data apart) decode
-// as one; whitespace is skipped, any other character outside the alphabet is Garbage.
-std::string decode_base64(const std::string& text, const std::string& file);
 
 }  // namespace hexref

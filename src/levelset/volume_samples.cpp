@@ -224,37 +224,4 @@ std::string inflate_bytes(const std::string& compressed, int64_t expected, const
   return out;
 }
 
-std::string decode_base64(const std::string& text, const std::string& file) {
-  auto sextet = [](char c) -> int {
-    if (c >= 'A' && c <= 'Z') return c - 'A';
-    if (c >= 'a' && c <= 'z') return c - 'a' + 26;
-    if (c >= '0' && c <= '9') return c - '0' + 52;
-    if (c == '+') return 62;
-    if (c == '/') return 63;
-    if (c == '=') return -2;
-    return -1;
-  };
-  std::string out;
-  out.reserve(text.size() / 4 * 3);
-  int quantum[4];
-  int n = 0;
-  for (char c : text) {
-    if (std::isspace(static_cast<unsigned char>(c))) continue;
-    const int s = sextet(c);
-    if (s == -1) fail(ErrorKind::Garbage, file, std::string("base64 data contain '") + c + "'");
-    quantum[n++] = s;
-    if (n < 4) continue;
-    n = 0;
-    if (quantum[0] < 0 || quantum[1] < 0 || (quantum[2] < 0 && quantum[3] >= 0))
-      fail(ErrorKind::Garbage, file, "malformed base64 padding");
-    const int q2 = std::max(quantum[2], 0), q3 = std::max(quantum[3], 0);
-    const uint32_t v = (uint32_t(quantum[0]) << 18) | (uint32_t(quantum[1]) << 12) | (uint32_t(q2) << 6) | uint32_t(q3);
-    out += static_cast<char>(v >> 16);
-    if (quantum[2] >= 0) out += static_cast<char>((v >> 8) & 0xff);
-    if (quantum[3] >= 0) out += static_cast<char>(v & 0xff);
-  }
-  if (n != 0) fail(ErrorKind::Truncated, file, "base64 data end inside a 4-character group");
-  return out;
-}
-
 }  // namespace hexref

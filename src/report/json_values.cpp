@@ -66,8 +66,8 @@ nlohmann::json validity_json(const JacobianSummary& q) {
 nlohmann::json invariant_json(const InvariantReport& r) {
   nlohmann::json examples = nlohmann::json::array();
   for (const auto& e : r.examples) examples.push_back({{"element", e.element}, {"detail", e.detail}});
-  return {{"id", r.id}, {"description", r.description}, {"ok", r.ok()}, {"checked", r.checked},
-          {"violations", r.violations}, {"examples", examples}};
+  return {{"id", r.id}, {"description", r.description}, {"ok", r.ok()}, {"severity", severity_name(r.severity)},
+          {"checked", r.checked}, {"violations", r.violations}, {"examples", examples}};
 }
 
 nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std::string>& read_notes,
