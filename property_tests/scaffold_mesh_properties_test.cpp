@@ -53,6 +53,7 @@ RC_GTEST_PROP(ScaffoldMeshProperties, AnyValidSceneOnSkewedBlocksKeepsEveryInvar
 }
 
 constexpr size_t kMaxMeshedBlocks = 40;
+constexpr size_t kMaxShapedBlocks = 150;
 
 RC_GTEST_PROP(ScaffoldMeshProperties, SideBySideScenesOnTheirVoronoiScaffoldKeepEveryInvariant, ()) {
   const Scene scene = *gen_disjoint();
@@ -69,6 +70,10 @@ RC_GTEST_PROP(ScaffoldMeshProperties, SideBySideScenesOnTheirVoronoiScaffoldKeep
     return;
   }
   RC_ASSERT(v.ok());
+  if (v.scaffold.hexes.size() > kMaxShapedBlocks) {  // shaping dominates the time (BlockShaping.* cover it)
+    RC_TAG("built, too many blocks to shape here");
+    return;
+  }
   const scaffold::MeshingBlocks blocks = scaffold::meshing_blocks(v.scaffold, domain);
   RC_ASSERT(blocks.rounded_jacobians.ok());
   RC_ASSERT(blocks.shaped_jacobians.ok());

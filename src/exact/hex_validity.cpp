@@ -177,7 +177,7 @@ void split_line(const N& b0, const N& b1, const N& b2, N out[5]) {
 template <class N>
 std::array<Cube<N>, 8> split(const Cube<N>& cube) {
   // 5x5x5 lattice of half-cube coefficients, built one axis at a time.
-  std::vector<N> g(125);
+  std::array<N, 125> g;
   auto at = [&](int a, int b, int c) -> N& { return g[a + 5 * b + 25 * c]; };
   N line[5];
   for (int b = 0; b < 3; ++b)
@@ -210,6 +210,8 @@ std::array<Cube<N>, 8> split(const Cube<N>& cube) {
   return children;
 }
 
+mpq_class exact_det_at(const Corners& x, const std::array<mpq_class, 3>& t);
+
 struct Search {
   enum class End { Valid, Witness, Uncertain, Limit } end = End::Valid;
   std::array<int64_t, 3> witness{};
@@ -217,24 +219,30 @@ struct Search {
   int cubes = 0;
 };
 
-// Depth-first over sub-cubes, children in a fixed order: the same witness for every run.
-template <class N>
-Search search(const std::array<N, 27>& top) {
+// Depth-first over sub-cubes, children in a fixed order: the same witness for every run. At most `max_cubes`.
+// `resolve(coefficient, point, sign)` decides a corner coefficient whose sign the number type cannot: it writes
+// the exact sign of det J at that point and, when positive, replaces the coefficient by a certain one; false
+// gives up.
+template <class N, class Resolve>
+Search search(const std::array<N, 27>& top, int max_cubes, Resolve&& resolve) {
   Search out;
   std::vector<Cube<N>> stack(1);
   stack[0].b = top;
   while (!stack.empty()) {
     Cube<N> cube = std::move(stack.back());
     stack.pop_back();
-    if (++out.cubes > kMaxCubes) return out.end = Search::End::Limit, out;
+    if (++out.cubes > max_cubes) return out.end = Search::End::Limit, out;
     const int64_t size = int64_t(1) << (kMaxDepth - cube.depth);
     for (int c = 0; c < 8; ++c) {
       const int a = (c & 1) * 2, b = (c >> 1 & 1) * 2, d = (c >> 2) * 2;
+      const std::array<int64_t, 3> point = {cube.origin[0] + (a / 2) * size, cube.origin[1] + (b / 2) * size,
+                                            cube.origin[2] + (d / 2) * size};
+      N& corner = cube.b[idx(a, b, d)];
       Sign s;
-      if (!sign_of(cube.b[idx(a, b, d)], s)) return out.end = Search::End::Uncertain, out;
+      if (!sign_of(corner, s) && !resolve(corner, point, s)) return out.end = Search::End::Uncertain, out;
       if (s != Sign::Positive) {
         out.end = Search::End::Witness;
-        out.witness = {cube.origin[0] + (a / 2) * size, cube.origin[1] + (b / 2) * size, cube.origin[2] + (d / 2) * size};
+        out.witness = point;
         return out;
       }
     }
@@ -384,7 +392,20 @@ HexCertificate certify_hex(const std::array<Vec3, 8>& x) {
   if (std::isfinite(s.bound)) {
     std::array<FilteredNumber, 27> top;
     for (int i = 0; i < 27; ++i) top[i] = {s.b[i], s.bound};
-    if (apply(search(top), x, cert)) {
+    // A corner coefficient too close to 0 for the filter is det J at that corner: evaluated exactly, it is 0 or
+    // negative (a witness) or replaced by its rounding, within one ulp.
+    const double scale = std::ldexp(1.0, -kMaxDepth);
+    auto resolve = [&](FilteredNumber& corner, const std::array<int64_t, 3>& point, Sign& sign) {
+      const mpq_class det = exact_det_at(x, {mpq_class(point[0] * scale), mpq_class(point[1] * scale),
+                                             mpq_class(point[2] * scale)});
+      sign = sign_of_int(sgn(det));
+      if (sign != Sign::Positive) return true;
+      const double rounded = det.get_d();  // truncated: within one ulp
+      if (!(rounded >= 0x1p-1000)) return false;  // no certain double for it: the rational path decides
+      corner = {rounded, rounded * 0x1p-52};
+      return true;
+    };
+    if (apply(search(top, kMaxCubes, resolve), x, cert)) {
       if (cert.validity != HexValidity::Valid) cert.distortion = invalid_distortion(s);
       return cert;
     }
@@ -392,7 +413,7 @@ HexCertificate certify_hex(const std::array<Vec3, 8>& x) {
   cert.exact_fallback = true;
   std::array<mpq_class, 27> top = grid_values<mpq_class>(x);
   to_bernstein(top);
-  apply(search(top), x, cert);
+  apply(search(top, kMaxExactCubes, [](mpq_class&, const std::array<int64_t, 3>&, Sign&) { return false; }), x, cert);
   if (cert.validity != HexValidity::Valid) cert.distortion = invalid_distortion(s);
   return cert;
 }
