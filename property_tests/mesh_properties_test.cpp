@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "input/load_input.h"
 #include "support/scene_gen.h"
+#include "support/surface_variants.h"
 
 namespace hexref::props {
 namespace {
@@ -166,14 +167,7 @@ RC_GTEST_PROP(MeshProperties, CornerOrderFlipsAndNumberingDoNotMatter, ()) {
     }
     std::mt19937 rng(*rc::gen::arbitrary<uint32_t>());
     std::shuffle(m.triangles.begin() + 1, m.triangles.end(), rng);
-    std::vector<uint32_t> to(m.vertices.size());
-    std::iota(to.begin(), to.end(), 0u);
-    std::shuffle(to.begin(), to.end(), rng);
-    std::vector<Vec3> v(m.vertices.size());
-    for (size_t i = 0; i < to.size(); ++i) v[to[i]] = m.vertices[i];
-    m.vertices = v;
-    for (Tri& t : m.triangles)
-      for (uint32_t& k : t) k = to[k];
+    testing_support::renumber_vertices(m, rng);
   }
   RC_TAG(inward ? "all inward" : "a third flipped");
   const Meshed b = mesh_scene(changed, CheckLevel::Cheap, &a.result.domain);

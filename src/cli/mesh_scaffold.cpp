@@ -50,7 +50,10 @@ std::shared_ptr<const HexScaffold> voronoi_blocks(const PipelineInput& pin, nloh
                               {"min_quality_before", m.shaping.min_quality_before},
                               {"min_quality_after", m.shaping.min_quality_after}};
   section["shaped_jacobians"] = invariant_json(m.shaped_jacobians);
-  if (!m.shaped_jacobians.ok()) throw Error(ErrorKind::InvariantViolated, "the shaped scaffold blocks invert (I-JAC)");
+  if (!m.shaped_jacobians.ok())  // scaffold-failed: auto falls back to the cuboid
+    throw Error(ErrorKind::ScaffoldFailed, "the shaped Voronoi scaffold has " + std::to_string(m.shaped_jacobians.violations) +
+                                               " block(s) not certified valid (I-JAC; " +
+                                               m.shaped_jacobians.examples.front().detail + ")");
   section["block_quality"] = invariant_json(m.quality);
   if (!m.quality.ok())
     throw Error(ErrorKind::ScaffoldFailed, "the Voronoi scaffold has " + std::to_string(m.quality.violations) +

@@ -50,7 +50,7 @@ struct HexCertificate {
 };
 
 inline constexpr int kMaxDepth = 16;
-inline constexpr int kMaxCubes = 1024;       // the filtered subdivision's budget
+inline constexpr int kMaxCubes = 4096;       // the filtered subdivision's budget
 inline constexpr int kMaxExactCubes = 256;   // the rational one's: reached only by hexes whose det J touches 0
 
 // The full certificate of one hex (corners in VTK order).

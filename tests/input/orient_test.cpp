@@ -11,6 +11,7 @@
 #include "exact/signed_volume.h"
 #include "fixtures.h"
 #include "input/load_input.h"
+#include "support/surface_variants.h"
 
 namespace hexref {
 namespace {
@@ -149,14 +150,7 @@ TEST(Orient, CanonicalFormDependsOnlyOnTheOrientedGeometry) {
       if (trial % 2 || rng() % 3 == 0) std::swap(t[0], t[2]);  // odd trials: all inward
     }
     std::shuffle(m.triangles.begin(), m.triangles.end(), rng);
-    std::vector<uint32_t> to(m.vertices.size());
-    std::iota(to.begin(), to.end(), 0u);
-    std::shuffle(to.begin(), to.end(), rng);
-    std::vector<Vec3> v(m.vertices.size());
-    for (size_t i = 0; i < to.size(); ++i) v[to[i]] = m.vertices[i];
-    m.vertices = v;
-    for (Tri& t : m.triangles)
-      for (uint32_t& k : t) k = to[k];
+    testing_support::renumber_vertices(m, rng);
     const LoadedInput got = prepare_objects({{"t.off", m}});
     ASSERT_EQ(got.objects.size(), 1u);
     EXPECT_TRUE(got.objects[0].mesh.vertices == want.objects[0].mesh.vertices) << "trial " << trial;
