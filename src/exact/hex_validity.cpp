@@ -405,10 +405,15 @@ HexCertificate certify_hex(const std::array<Vec3, 8>& x) {
       corner = {rounded, rounded * 0x1p-52};
       return true;
     };
-    if (apply(search(top, kMaxCubes, resolve), x, cert)) {
+    // Decided, or undecided at the budget: the rational path signs the interior coefficients the filter cannot
+    // and so proves sub-cubes sooner.
+    const Search filtered = search(top, kMaxCubes, resolve);
+    if (filtered.end == Search::End::Valid || filtered.end == Search::End::Witness) {
+      apply(filtered, x, cert);
       if (cert.validity != HexValidity::Valid) cert.distortion = invalid_distortion(s);
       return cert;
     }
+    cert.cubes += filtered.cubes;
   }
   cert.exact_fallback = true;
   std::array<mpq_class, 27> top = grid_values<mpq_class>(x);

@@ -9,15 +9,17 @@
 //   3. every coefficient > 0: Valid. Otherwise split the cube at 1/2 along each axis by de Casteljau on the
 //      coefficients (no re-evaluation) and recurse on each sub-cube; a sub-cube corner coefficient is det J at
 //      that corner, so one <= 0 is an exact witness (InvalidInterior, or InvalidCorner on a hex corner);
-//   4. a sub-cube below kMaxDepth, or more than kMaxCubes sub-cubes in all (kMaxExactCubes in rationals):
+//   4. a sub-cube below kMaxDepth, or more than kMaxCubes sub-cubes in all (kMaxExactCubes in rationals, which run
+//      when the filtered subdivision ends undecided):
 //      Degenerate (min det J is 0, or so close to it that the bound cannot separate it; never counted as valid).
 //
 // Arithmetic: every coefficient is a cubic polynomial of the corner coordinates with dyadic weights, and every
 // de Casteljau step is dyadic, so the whole test is exact in rationals. It runs first in plain doubles against an
 // a-priori error bound (every coefficient above it: valid), then the subdivision with FilteredNumber
 // (exact/filtered_number.h: doubles with a certified absolute error bound); a sub-cube corner whose sign it cannot
-// certify is det J at that corner, evaluated exactly (GMP rationals) and put back as its rounding; when that is
-// not enough the whole test runs again from the corners in GMP rationals (mpq_class), every sign exact. The
+// certify is det J at that corner, evaluated exactly (GMP rationals) and put back as its rounding; when the
+// filtered subdivision ends undecided the whole test runs again from the corners in GMP rationals (mpq_class),
+// every sign exact. The
 // answer is therefore the one of exact arithmetic on the given doubles, always. Witness coordinates are
 // dyadic with at most kMaxDepth bits, so exact in double; the witness value is det J there, evaluated exactly
 // and rounded to double.
@@ -51,7 +53,7 @@ struct HexCertificate {
 
 inline constexpr int kMaxDepth = 16;
 inline constexpr int kMaxCubes = 4096;       // the filtered subdivision's budget
-inline constexpr int kMaxExactCubes = 256;   // the rational one's: reached only by hexes whose det J touches 0
+inline constexpr int kMaxExactCubes = 4096;  // the rational one's, run when the filtered one ends undecided
 
 // The full certificate of one hex (corners in VTK order).
 HexCertificate certify_hex(const std::array<Vec3, 8>& corners);
