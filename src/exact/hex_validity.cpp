@@ -318,25 +318,17 @@ void set_witness(HexCertificate& cert, const Corners& x, const std::array<int64_
   cert.validity = on_corner ? HexValidity::InvalidCorner : HexValidity::InvalidInterior;
 }
 
-// Applies a finished search to the certificate; false when the search could not decide (filter uncertain).
-bool apply(const Search& s, const Corners& x, HexCertificate& cert) {
+// Applies a search that ended in a verdict (the rational one always does; the filtered one when Valid or Witness).
+void apply(const Search& s, const Corners& x, HexCertificate& cert) {
   cert.cubes += s.cubes;
-  switch (s.end) {
-    case Search::End::Valid:
-      cert.validity = HexValidity::Valid;
-      cert.distortion = distortion_of(s.lower, s.upper);
-      return true;
-    case Search::End::Witness:
-      set_witness(cert, x, s.witness);
-      return true;
-    case Search::End::Limit:
-      cert.validity = HexValidity::Degenerate;
-      cert.distortion = 0;
-      return true;
-    case Search::End::Uncertain:
-      return false;
+  if (s.end == Search::End::Valid) {
+    cert.validity = HexValidity::Valid;
+    cert.distortion = distortion_of(s.lower, s.upper);
+  } else if (s.end == Search::End::Witness) {
+    set_witness(cert, x, s.witness);
+  } else {
+    cert.validity = HexValidity::Degenerate;
   }
-  return false;
 }
 
 }  // namespace
@@ -363,7 +355,6 @@ bool hex_certified_valid(const std::array<Vec3, 8>& x) {
 
 HexCertificate certify_hex(const std::array<Vec3, 8>& x) {
   HexCertificate cert;
-  cert.cubes = 0;
   if (!corners_finite(x)) {
     cert.validity = HexValidity::Degenerate;
     return cert;
@@ -379,11 +370,9 @@ HexCertificate certify_hex(const std::array<Vec3, 8>& x) {
   for (int c = 0; c < 8; ++c) {
     const auto& n = kCornerNeighbours[c];
     if (orient3d(x[c], x[n[0]], x[n[1]], x[n[2]]) != Sign::Positive) {
-      cert.validity = HexValidity::InvalidCorner;
-      cert.corner = c;
-      const int i = (c == 1 || c == 2 || c == 5 || c == 6), j = (c == 2 || c == 3 || c == 6 || c == 7), k = c >= 4;
-      cert.witness = {double(i), double(j), double(k)};
-      cert.witness_det = exact_det_at(x, {mpq_class(i), mpq_class(j), mpq_class(k)}).get_d();
+      const int64_t one = int64_t(1) << kMaxDepth;  // the corner's parameters, in the witness's units
+      set_witness(cert, x, {(c == 1 || c == 2 || c == 5 || c == 6) * one, (c == 2 || c == 3 || c == 6 || c == 7) * one,
+                            (c >= 4) * one});
       cert.distortion = invalid_distortion(s);
       cert.cubes = 1;
       return cert;
