@@ -1,6 +1,7 @@
 // Properties of the hex certificate (exact/hex_validity.h) against an independent exact evaluation of det J
 // (tests/support/exact_jacobian.h, from the shape functions' derivatives): whenever it says valid, det J is
-// positive at every point of a 9x9x9 grid; whenever it says invalid, det J at its witness is <= 0.
+// positive at every point of a 9x9x9 grid; whenever it says invalid, det J at its witness is <= 0; the cheap
+// centre bound never proves a hex the certificate does not.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
@@ -53,6 +54,7 @@ bool positive_on_grid(const Corners& x, int n) {
 
 void check_one(const Corners& x, int& valid, int& invalid) {
   const exact::HexCertificate c = exact::certify_hex(x);
+  if (exact::centre_bound_proves_valid(x)) RC_ASSERT(c.validity == HexValidity::Valid);
   if (c.validity == HexValidity::Valid) {
     ++valid;
     RC_ASSERT(positive_on_grid(x, 9));

@@ -333,6 +333,65 @@ void apply(const Search& s, const Corners& x, HexCertificate& cert) {
 
 }  // namespace
 
+// ---- The centre bound: a cheaper sufficient condition, tried before the coefficients ----
+//
+// x_u(v, w) is the bilinear interpolation of the four u-edge vectors E_k, so x_u = C_u + D_u with C_u their mean
+// and D_u(v, w) the bilinear interpolation of the deviations E_k - C_u; likewise x_v, x_w. Expanding
+// det[C_u + D_u, C_v + D_v, C_w + D_w] multilinearly: det C; three terms linear in one D, e.g. D_u . (C_v x C_w),
+// bilinear in (v, w), so bounded in magnitude by its largest value at the four corners (E_k - C_u) . (C_v x C_w);
+// four terms with two or three D's, bounded by Hadamard's inequality with r_a = max_k |E_k - C_a| (a convex
+// combination's norm is at most the largest) and |C_a|. det C above the sum of those bounds proves det J > 0 on
+// the whole cube. It holds for every parallelepiped (no deviation) and for the mildly twisted hexes that fill
+// most meshes, with a third of the coefficients' arithmetic.
+//
+// Rounding (eps = 2^-53; U, V, W the largest edge coordinates per axis, as in the static filter): a computed mean
+// is within 3 eps U per coordinate of the exact one (5.3 eps U in norm), a computed deviation within 10.6 eps U,
+// a computed norm within 2.6 eps relative; so |C_a| (1 + 2^-50) + 2^-48 U and r_a (1 + 2^-50) + 2^-48 U bound the
+// exact values from above, and the Hadamard terms increase with them. det C and each linear term, computed from
+// the computed means and deviations, are within 2^8 eps U V W = 2^-45 U V W of the exact values (their own
+// roundings, < 2^6 eps U V W, and the inputs' errors through Hadamard, < 2^7 eps U V W). The sum of the positive
+// bounds is rounded up by the factor 1 + 2^-48, and the test asks for a margin of 2^-40 U V W (the static
+// filter's), four times more than the 2^-43 U V W that these errors add up to. U, V, W in [2^-280, 2^280].
+bool centre_bound_proves_valid(const std::array<Vec3, 8>& x) {
+  V3<double> e[3][4];  // e[axis][k]: the four edge vectors along each parameter axis
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) {
+      e[0][2 * i + j] = lift<double>(x[kVtk[1][i][j]]) - lift<double>(x[kVtk[0][i][j]]);
+      e[1][2 * i + j] = lift<double>(x[kVtk[i][1][j]]) - lift<double>(x[kVtk[i][0][j]]);
+      e[2][2 * i + j] = lift<double>(x[kVtk[i][j][1]]) - lift<double>(x[kVtk[i][j][0]]);
+    }
+  double scale[3];
+  for (int a = 0; a < 3; ++a) {
+    scale[a] = 0;
+    for (const V3<double>& d : e[a]) scale[a] = std::max({scale[a], std::fabs(d.x), std::fabs(d.y), std::fabs(d.z)});
+    if (!(scale[a] >= 0x1p-280 && scale[a] <= 0x1p+280)) return false;  // also NaN
+  }
+  const auto dot = [](const V3<double>& a, const V3<double>& b) { return a.x * b.x + a.y * b.y + a.z * b.z; };
+  const auto cross = [](const V3<double>& a, const V3<double>& b) {
+    return V3<double>{a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+  };
+  V3<double> c[3], d[3][4];
+  for (int a = 0; a < 3; ++a) {
+    const V3<double> sum = (e[a][0] + e[a][1]) + (e[a][2] + e[a][3]);
+    c[a] = {0.25 * sum.x, 0.25 * sum.y, 0.25 * sum.z};
+    for (int k = 0; k < 4; ++k) d[a][k] = e[a][k] - c[a];
+  }
+  const V3<double> normal[3] = {cross(c[1], c[2]), cross(c[2], c[0]), cross(c[0], c[1])};
+  double linear = 0, n[3], r[3];
+  for (int a = 0; a < 3; ++a) {
+    double spread2 = 0, along = 0;
+    for (int k = 0; k < 4; ++k) {
+      spread2 = std::max(spread2, dot(d[a][k], d[a][k]));
+      along = std::max(along, std::fabs(dot(d[a][k], normal[a])));
+    }
+    linear += along;
+    n[a] = std::sqrt(dot(c[a], c[a])) * (1 + 0x1p-50) + 0x1p-48 * scale[a];
+    r[a] = std::sqrt(spread2) * (1 + 0x1p-50) + 0x1p-48 * scale[a];
+  }
+  const double higher = r[0] * r[1] * n[2] + r[0] * n[1] * r[2] + n[0] * r[1] * r[2] + r[0] * r[1] * r[2];
+  return dot(c[0], normal[0]) > (linear + higher) * (1 + 0x1p-48) + 0x1p-40 * scale[0] * scale[1] * scale[2];
+}
+
 const char* validity_name(HexValidity v) {
   switch (v) {
     case HexValidity::Valid: return "valid";
@@ -348,6 +407,7 @@ std::array<double, 27> jacobian_bernstein_coefficients(const std::array<Vec3, 8>
 }
 
 bool hex_certified_valid(const std::array<Vec3, 8>& x) {
+  if (centre_bound_proves_valid(x)) return true;
   const StaticCoefficients s = static_coefficients(x);
   if (all_above(s.b, s.bound)) return true;
   return certify_hex(x).validity == HexValidity::Valid;

@@ -3,6 +3,7 @@
 // The hex x(u,v,w) = sum N_i(u,v,w) x_i (VTK order, core/hex_mesh.h) has det J = det[x_u, x_v, x_w], a polynomial
 // of degree 2 in each of u, v, w that equals the corner determinants at the corners and can be negative between
 // them while every corner is positive (Ushakova 2011). Method (Johnen, Weill & Remacle 2017, arXiv 1706.01613):
+//   0. (hex_certified_valid only) a cheaper sufficient condition, centre_bound_proves_valid below;
 //   1. the 8 corner determinants by exact orient3d (a corner <= 0: InvalidCorner);
 //   2. det J on the 3x3x3 grid {0, 1/2, 1}^3, turned into its 27 Bernstein coefficients of degree (2,2,2) by
 //      (f0, f_half, f1) -> (f0, 2 f_half - (f0 + f1) / 2, f1) along each axis; det J lies in their convex hull;
@@ -59,6 +60,11 @@ inline constexpr int kMaxExactCubes = 4096;  // the rational one's, run when the
 HexCertificate certify_hex(const std::array<Vec3, 8>& corners);
 // certify_hex(x).validity == Valid, without the witness and distortion work when it is not.
 bool hex_certified_valid(const std::array<Vec3, 8>& corners);
+
+// A sufficient condition, cheaper than the coefficients (hex_certified_valid tries it first): det J's value at
+// the centre against the spread of the edge vectors (Hadamard's bound; derivation at the definition). True
+// proves Valid; false decides nothing.
+bool centre_bound_proves_valid(const std::array<Vec3, 8>& corners);
 
 // The 27 Bernstein coefficients of det J, index i + 3 j + 9 k for the coefficient at (i/2, j/2, k/2), in
 // double (rounded; for measurements and tests). Their mean is the hex's volume.

@@ -74,4 +74,11 @@ JacobianSummary summarize_jacobians(const HexMesh& mesh);
 // The same from certificates already made (I-JAC's, invariants/mesh_invariants.h), so each hex is certified once.
 JacobianSummary summarize_jacobians(const HexMesh& mesh, const HexCertificates& certificates);
 
+// The scaled Jacobian's minimum and mean alone, the same values as summarize_jacobians gives, without
+// certifying (for stages that report what they did to the quality; the invariants certify).
+struct ScaledJacobianStats {
+  double min = 1, mean = 0;
+};
+ScaledJacobianStats scaled_jacobian_stats(const HexMesh& mesh);
+
 }  // namespace hexref

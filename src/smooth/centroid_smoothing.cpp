@@ -415,14 +415,14 @@ class Smoother {
 void smooth_mesh(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface, const std::vector<FeatureTag>& tags,
                  const SurfaceIndex& surfaces, const SmoothOptions& options, SmoothStats& stats,
                  const std::vector<FeatureCurves>& curves) {
-  const JacobianSummary before = summarize_jacobians(mesh);
-  stats.min_scaled_jacobian_before = before.min_scaled_jacobian;
-  stats.mean_scaled_jacobian_before = before.mean_scaled_jacobian;
+  const ScaledJacobianStats before = scaled_jacobian_stats(mesh);
+  stats.min_scaled_jacobian_before = before.min;
+  stats.mean_scaled_jacobian_before = before.mean;
   if (options.steps > 0) Smoother(mesh, domain, iface, tags, surfaces, options, stats, curves).run();
   else stats.steps_requested = 0;
-  const JacobianSummary after = summarize_jacobians(mesh);
-  stats.min_scaled_jacobian_after = after.min_scaled_jacobian;
-  stats.mean_scaled_jacobian_after = after.mean_scaled_jacobian;
+  const ScaledJacobianStats after = scaled_jacobian_stats(mesh);
+  stats.min_scaled_jacobian_after = after.min;
+  stats.mean_scaled_jacobian_after = after.mean;
 }
 
 }  // namespace hexref

@@ -151,5 +151,43 @@ TEST(HexValidity, TinyAndHugeScalesAreDecidedExactly) {
   }
 }
 
+// The centre bound (the gates' first step) only ever proves: every parallelepiped, most mild twists; never the
+// counterexample, a touching zero, a non-finite corner or a scale outside its range (the coefficients decide).
+TEST(HexValidity, TheCentreBoundProvesParallelepipedsAndNeverAnInvalidHex) {
+  EXPECT_TRUE(centre_bound_proves_valid(kUnitCube));
+  const double shear[3][3] = {{1, 0.9, 0.7}, {0, 0.05, 0.6}, {0, 0, 1e-3}};  // scaled Jacobian about 1e-3
+  EXPECT_TRUE(centre_bound_proves_valid(affine_image(kUnitCube, shear, {1e3, -2, 5})));
+  EXPECT_FALSE(centre_bound_proves_valid(kCounterexample));
+  EXPECT_FALSE(centre_bound_proves_valid(touching_zero_plane(2)));
+  EXPECT_FALSE(centre_bound_proves_valid(touching_zero_plane(3)));
+  Corners x = kUnitCube;
+  x[3].y = NAN;
+  EXPECT_FALSE(centre_bound_proves_valid(x));
+  for (double scale : {0x1p-400, 0x1p+400}) {
+    Corners cube = kUnitCube;
+    for (Vec3& p : cube) p = scale * p;
+    EXPECT_FALSE(centre_bound_proves_valid(cube)) << scale;
+    EXPECT_TRUE(hex_certified_valid(cube)) << scale;
+  }
+  // A parallelepiped flat below the margin (w-edge (1, 1, 2^-60): det 2^-60 of its edges' coordinates, the
+  // margin is 2^-40): not proved by the bound, but valid, which the coefficients' path finds exactly.
+  const double flat[3][3] = {{1, 0, 1}, {0, 1, 1}, {0, 0, 0x1p-60}};
+  const Corners thin = affine_image(kUnitCube, flat, {0, 0, 0});
+  EXPECT_FALSE(centre_bound_proves_valid(thin));
+  EXPECT_TRUE(hex_certified_valid(thin));
+  // Mild twists of the cube are proved; the bound is sufficient, so each proof must agree with the certificate.
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> d(-0.08, 0.08);
+  int proved = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    Corners y = kUnitCube;
+    for (Vec3& p : y) p = p + Vec3{d(rng), d(rng), d(rng)};
+    if (!centre_bound_proves_valid(y)) continue;
+    ++proved;
+    EXPECT_EQ(certify_hex(y).validity, HexValidity::Valid) << trial;
+  }
+  EXPECT_GT(proved, 450);
+}
+
 }  // namespace
 }  // namespace hexref::exact
