@@ -13,6 +13,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(HEXREF_BUILD_TESTS "Build unit, property and golden tests" ON)
 option(HEXREF_ASAN "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HEXREF_TSAN "Build with ThreadSanitizer" OFF)
+option(HEXREF_EXODUS "Write Exodus II (.exo/.e) through the exodus library (Debian libexodusii-dev); off or absent: .exo is refused" ON)
 option(HEXREF_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang only; instruments every target for coverage)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)

@@ -21,6 +21,24 @@ target_link_libraries(hexref_lib PUBLIC hexref_cgal ${GMPXX_LIBRARY} ${GMP_LIBRA
                       PNG::PNG ZLIB::ZLIB ${TETGEN_LIBRARY})
 target_compile_options(hexref_lib PRIVATE ${HEXREF_WARNINGS})
 
+# Exodus II output (io/hex_format_exodus.cpp): optional, the rest of hexref does not need it.
+if(HEXREF_EXODUS)
+  find_path(EXODUS_INCLUDE_DIR exodusII.h)
+  find_library(EXODUS_LIBRARY exoIIv2c)
+  find_library(NETCDF_LIBRARY netcdf)
+endif()
+if(HEXREF_EXODUS AND EXODUS_INCLUDE_DIR AND EXODUS_LIBRARY AND NETCDF_LIBRARY)
+  # On the one file that uses it: the other sources keep their flags (and their ccache entries).
+  set_source_files_properties(io/hex_format_exodus.cpp PROPERTIES COMPILE_DEFINITIONS HEXREF_HAVE_EXODUS)
+  if(NOT EXODUS_INCLUDE_DIR IN_LIST CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES)  # -I/usr/include breaks #include_next
+    set_source_files_properties(io/hex_format_exodus.cpp PROPERTIES INCLUDE_DIRECTORIES ${EXODUS_INCLUDE_DIR})
+  endif()
+  target_link_libraries(hexref_lib PRIVATE ${EXODUS_LIBRARY} ${NETCDF_LIBRARY})
+  message(STATUS "hexref: Exodus II output with ${EXODUS_LIBRARY}")
+else()
+  message(STATUS "hexref: Exodus II output off (HEXREF_EXODUS=${HEXREF_EXODUS}; needs libexodusii-dev)")
+endif()
+
 file(GLOB HEXREF_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(hexref ${HEXREF_CLI_SOURCES})
 target_link_libraries(hexref PRIVATE hexref_lib)

@@ -28,7 +28,7 @@ namespace {
 constexpr int kAutoMaxSites = 48;  // --scaffold auto's bound on the Voronoi site loop (S19)
 
 const std::vector<OptionSpec> kMeshOptions = with_level_set_options({
-    {"-o", true, "output mesh: .vtu .vtk .msh .inp .mesh .hex"},
+    {"-o", true, "output mesh: .vtu .vtk .msh .inp .mesh .hex .exo .e"},
     {"--report", true, "write the JSON report here"},
     {"--picture", true, "write a PNG cross-section (plane z = domain centre) here"},
     {"--tolerance", true, "tolerance in model units, rounded to a power of two of the longest side"},
@@ -231,8 +231,7 @@ int cmd_mesh(const std::vector<std::string>& argv) {
   if (msh == "4.1") write_options.msh_version = 41;
   else if (msh == "2.2") write_options.msh_version = 22;
   else throw Error(ErrorKind::BadOption, "--msh-version must be 4.1 or 2.2");
-  if (hex_mesh_format(out).empty())  // refused before any work
-    throw Error(ErrorKind::UnsupportedFormat, "cannot write '" + out + "': use .vtu .vtk .msh .inp .mesh or .hex");
+  require_writable_hex_format(out);  // refused before any work
   if (args.has("--picture") && !ends_with_png(*args.value("--picture")))
     throw Error(ErrorKind::UnsupportedFormat, "cannot write '" + *args.value("--picture") + "': the picture is a .png");
   std::vector<std::filesystem::path> outputs;

@@ -16,7 +16,7 @@ namespace hexref::cli {
 
 namespace {
 const std::vector<OptionSpec> kTet2HexOptions = {
-    {"-o", true, "output mesh: .vtu .vtk .msh .inp .mesh .hex"},
+    {"-o", true, "output mesh: .vtu .vtk .msh .inp .mesh .hex .exo .e"},
     {"--quality", true, "TetGen radius-edge bound -q (default 1.414)"},
     {"--max-volume", true, "TetGen volume bound -a in model units^3"},
     {"--tolerance", true, "edge length T: volume bound T^3/(6 sqrt 2), a regular tet of edge T (default: longest side / 32)"},
@@ -39,8 +39,7 @@ int cmd_tet2hex(const std::vector<std::string>& argv) {
   }
   if (!args.has("-o")) throw Error(ErrorKind::BadOption, "hexref tet2hex needs -o OUT");
   const std::string out = *args.value("-o");
-  if (hex_mesh_format(out).empty())
-    throw Error(ErrorKind::UnsupportedFormat, "cannot write '" + out + "': use .vtu .vtk .msh .inp .mesh or .hex");
+  require_writable_hex_format(out);  // refused before any work
   if (args.has("--max-volume") && args.has("--tolerance"))
     throw Error(ErrorKind::BadOption, "give --max-volume or --tolerance, not both");
   if (args.has("--domain") && args.has("--margin")) throw Error(ErrorKind::BadOption, "give --domain or --margin, not both");

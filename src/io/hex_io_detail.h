@@ -130,6 +130,12 @@ void write_msh(OutBuffer& out, const HexMesh& mesh, int version);
 void write_inp(OutBuffer& out, const HexMesh& mesh);
 void write_medit(OutBuffer& out, const HexMesh& mesh);
 
+// Exodus II goes through the exodus library, which writes to a path (the atomic temporary), not to an OutBuffer.
+bool exodus_available();  // whether this build has the exodus library (CMake option HEXREF_EXODUS)
+inline constexpr const char* kExodusMissing =
+    "this hexref was built without Exodus II (install libexodusii-dev and reconfigure, HEXREF_EXODUS=ON)";
+void write_exodus(const std::string& temp_path, const HexMesh& mesh, const std::string& path);
+
 HexMesh read_native(const std::string& path, std::string_view data);
 HexMesh read_vtk(const std::string& path, std::string_view data);
 HexMesh read_vtu(const std::string& path, std::string_view data);

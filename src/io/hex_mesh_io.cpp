@@ -51,16 +51,30 @@ std::string hex_mesh_format(const std::string& path) {
   size_t dot = path.find_last_of('.');
   if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
   std::string ext = lower(path.substr(dot + 1));
-  for (const char* f : {"vtu", "vtk", "msh", "inp", "mesh", "hex"})
+  if (ext == "e") return "exo";
+  for (const char* f : {"vtu", "vtk", "msh", "inp", "mesh", "hex", "exo"})
     if (ext == f) return ext;
   return "";
 }
 
-void write_hex_mesh(const std::string& path, const HexMesh& mesh, const HexWriteOptions& options) {
+const char* hex_mesh_extensions() { return ".vtu .vtk .msh .inp .mesh .hex .exo .e"; }
+
+void require_writable_hex_format(const std::string& path) {
   const std::string format = hex_mesh_format(path);
   if (format.empty())
     throw Error(ErrorKind::UnsupportedFormat,
-                "cannot write " + path + ": unknown extension (use .vtu .vtk .msh .inp .mesh .hex)", path);
+                "cannot write " + path + ": unknown extension (use " + hex_mesh_extensions() + ")", path);
+  if (format == "exo" && !detail::exodus_available())
+    throw Error(ErrorKind::BadOption, "cannot write " + path + ": " + detail::kExodusMissing, path);
+}
+
+bool hex_format_writable(const std::string& format) {
+  return format == "exo" ? detail::exodus_available() : !hex_mesh_format("x." + format).empty();
+}
+
+void write_hex_mesh(const std::string& path, const HexMesh& mesh, const HexWriteOptions& options) {
+  require_writable_hex_format(path);
+  const std::string format = hex_mesh_format(path);
   if (format == "msh" && options.msh_version != 41 && options.msh_version != 22)
     throw Error(ErrorKind::BadOption, "msh version must be 41 or 22, not " + std::to_string(options.msh_version), path);
   detail::check_writable(mesh, path);
@@ -70,7 +84,9 @@ void write_hex_mesh(const std::string& path, const HexMesh& mesh, const HexWrite
   AtomicFile main(path);
   std::unique_ptr<AtomicFile> side;
   if (sidecar) side = std::make_unique<AtomicFile>(hanging_sidecar_path(path));
-  {
+  if (format == "exo") {
+    detail::write_exodus(main.temp_path(), mesh, path);  // replaces the temporary's contents; main still commits it
+  } else {
     detail::OutBuffer out(main.file(), path);
     write_body(out, format, mesh, options);
   }
@@ -89,7 +105,9 @@ HexMesh read_hex_mesh_from_bytes(std::string_view data, const std::string& name)
   const std::string format = hex_mesh_format(name);
   if (format.empty())
     throw Error(ErrorKind::UnsupportedFormat,
-                "cannot read " + name + ": unknown extension (use .vtu .vtk .msh .inp .mesh .hex)", name);
+                "cannot read " + name + ": unknown extension (use " + hex_mesh_extensions() + ")", name);
+  if (format == "exo")
+    throw Error(ErrorKind::UnsupportedFormat, "cannot read " + name + ": hexref writes Exodus II but does not read it", name);
   if (data.empty()) throw Error(ErrorKind::Truncated, name + ": the file is empty", name);
   HexMesh mesh;
   if (format == "hex") mesh = detail::read_native(name, data);
@@ -106,7 +124,8 @@ HexMesh read_hex_mesh(const std::string& path) {
   const std::string format = hex_mesh_format(path);
   if (format.empty())
     throw Error(ErrorKind::UnsupportedFormat,
-                "cannot read " + path + ": unknown extension (use .vtu .vtk .msh .inp .mesh .hex)", path);
+                "cannot read " + path + ": unknown extension (use " + hex_mesh_extensions() + ")", path);
+  if (format == "exo") return read_hex_mesh_from_bytes("", path);  // the same refusal, before opening the file
   const std::string data = detail::read_whole_file(path);
   HexMesh mesh = read_hex_mesh_from_bytes(data, path);
   if (format != "hex" && exists(hanging_sidecar_path(path))) {

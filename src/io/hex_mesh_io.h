@@ -1,4 +1,4 @@
-// Reading and writing hexahedral meshes (HexMesh, VTK node order) in six formats, chosen by extension.
+// Reading and writing hexahedral meshes (HexMesh, VTK node order) in seven formats, chosen by extension.
 //
 // All formats carry linear hexes only. Node order inside hexref is VTK_HEXAHEDRON (core/hex_mesh.h):
 // front face 0-1-2-3, far face 4-5-6-7, vertex i+4 opposite vertex i.
@@ -16,6 +16,8 @@
 //   .mesh  MEDIT (MeshVersionFormatted 2)           Hexahedra ==     ref of the hex    (not stored)
 //                                                   VTK (identity)
 //   .hex   hexref native (see below)                VTK              column 9          column 10
+//   .exo   Exodus II, written only (optional: CMake HEXREF_EXODUS; io/hex_format_exodus.cpp): one HEX8 block per
+//   .e     region, side and node sets for every interface and box face (io/mesh_sets.h), element variable level
 //
 // The three "identity" mappings: Gmsh's 8-node hexahedron (type 5) numbers the reference cube
 // (-1,-1,-1) (1,-1,-1) (1,1,-1) (-1,1,-1) (-1,-1,1) (1,-1,1) (1,1,1) (-1,1,1), exactly VTK's corner
@@ -88,7 +90,14 @@ inline constexpr size_t kInpRealWidth = 20;
 // values a test or deck writes beside it).
 std::string inp_real(double v);
 
-// The format key for a path: "vtu", "vtk", "msh", "inp", "mesh", "hex", or "" when unsupported.
+// The format key for a path: "vtu", "vtk", "msh", "inp", "mesh", "hex", "exo" (.exo and .e), or "" when unsupported.
 std::string hex_mesh_format(const std::string& path);
+// ".vtu .vtk .msh .inp .mesh .hex .exo .e", for messages and help texts.
+const char* hex_mesh_extensions();
+// What write_hex_mesh refuses before any work on the extension alone: UnsupportedFormat (unknown), BadOption
+// (.exo/.e in a build without Exodus II). The CLI calls it before meshing.
+void require_writable_hex_format(const std::string& path);
+// Whether this build writes the format key ("exo" needs the optional exodus library).
+bool hex_format_writable(const std::string& format);
 
 }  // namespace hexref
