@@ -9,7 +9,9 @@
 #include <tuple>
 
 #include "io/hex_io_detail.h"
+#include "io/scalar_type.h"
 #include "io/vtk_binary.h"
+#include "io/xml_scanner.h"
 
 namespace hexref::detail {
 
@@ -376,186 +378,10 @@ void write_vtu(OutBuffer& out, const HexMesh& m) {
 
 namespace {
 
-struct XmlAttr {
-  std::string_view key, value;
-};
-
-struct XmlTag {
-  std::string_view name;
-  std::vector<XmlAttr> attrs;
-  bool closing = false, self_closing = false;
-  size_t end = 0;  // just past '>'
-  std::optional<std::string_view> attr(std::string_view key) const {
-    for (const auto& a : attrs)
-      if (a.key == key) return a.value;
-    return std::nullopt;
-  }
-};
-
-// Just enough XML for VTK files: tags with quoted attributes, comments, <?...?>, <!...>; text is skipped.
-class XmlScanner {
- public:
-  XmlScanner(const std::string& path, std::string_view data) : path_(path), data_(data) {}
-
-  bool next(XmlTag& tag) {
-    for (;;) {
-      size_t lt = data_.find('<', pos_);
-      if (lt == std::string_view::npos) return false;
-      pos_ = lt;
-      if (starts("<!--")) {
-        skip_past("-->");
-      } else if (starts("<?")) {
-        skip_past("?>");
-      } else if (starts("<!")) {
-        skip_past(">");
-      } else {
-        parse_tag(tag);
-        return true;
-      }
-    }
-  }
-  size_t pos() const { return pos_; }
-  void set_pos(size_t p) { pos_ = p; }
-  std::string_view data() const { return data_; }
-  [[noreturn]] void fail(ErrorKind kind, const std::string& msg) const {
-    throw Error(kind, path_ + ":" + std::to_string(line_of(data_, pos_)) + ": " + msg, path_);
-  }
-
- private:
-  bool starts(std::string_view s) const { return data_.substr(pos_, s.size()) == s; }
-  void skip_past(std::string_view s) {
-    size_t p = data_.find(s, pos_);
-    if (p == std::string_view::npos) fail(ErrorKind::Truncated, "unterminated XML markup");
-    pos_ = p + s.size();
-  }
-  static bool is_name_char(char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == ':' ||
-           c == '-' || c == '.';
-  }
-  void skip_space() {
-    while (pos_ < data_.size() && (data_[pos_] == ' ' || data_[pos_] == '\t' || data_[pos_] == '\n' || data_[pos_] == '\r'))
-      ++pos_;
-  }
-  std::string_view name() {
-    size_t start = pos_;
-    while (pos_ < data_.size() && is_name_char(data_[pos_])) ++pos_;
-    if (pos_ == start) {
-      if (pos_ >= data_.size()) fail(ErrorKind::Truncated, "unterminated XML tag");
-      fail(ErrorKind::Garbage, "malformed XML tag");
-    }
-    return data_.substr(start, pos_ - start);
-  }
-  void parse_tag(XmlTag& tag) {
-    tag = XmlTag{};
-    ++pos_;  // '<'
-    if (pos_ < data_.size() && data_[pos_] == '/') {
-      tag.closing = true;
-      ++pos_;
-    }
-    tag.name = name();
-    for (;;) {
-      skip_space();
-      if (pos_ >= data_.size()) fail(ErrorKind::Truncated, "unterminated XML tag");
-      char c = data_[pos_];
-      if (c == '>') {
-        ++pos_;
-        break;
-      }
-      if (c == '/' && pos_ + 1 < data_.size() && data_[pos_ + 1] == '>') {
-        tag.self_closing = true;
-        pos_ += 2;
-        break;
-      }
-      if (tag.closing) fail(ErrorKind::Garbage, "malformed closing tag");
-      XmlAttr a;
-      a.key = name();
-      skip_space();
-      if (pos_ >= data_.size()) fail(ErrorKind::Truncated, "unterminated XML tag");
-      if (data_[pos_] != '=') fail(ErrorKind::Garbage, "expected '=' after attribute " + quote_token(a.key));
-      ++pos_;
-      skip_space();
-      if (pos_ >= data_.size()) fail(ErrorKind::Truncated, "unterminated XML tag");
-      char q = data_[pos_];
-      if (q != '"' && q != '\'') fail(ErrorKind::Garbage, "attribute value must be quoted");
-      size_t close = data_.find(q, pos_ + 1);
-      if (close == std::string_view::npos) fail(ErrorKind::Truncated, "unterminated attribute value");
-      a.value = data_.substr(pos_ + 1, close - pos_ - 1);
-      pos_ = close + 1;
-      if (tag.attrs.size() > 64) fail(ErrorKind::Garbage, "too many attributes");
-      tag.attrs.push_back(a);
-    }
-    tag.end = pos_;
-  }
-
-  const std::string& path_;
-  std::string_view data_;
-  size_t pos_ = 0;
-};
-
-enum class VtuType { Int8, UInt8, Int16, UInt16, Int32, UInt32, Int64, UInt64, Float32, Float64 };
-
-std::optional<VtuType> vtu_type(std::string_view s) {
-  static constexpr std::pair<const char*, VtuType> kTypes[] = {
-      {"Int8", VtuType::Int8},     {"UInt8", VtuType::UInt8},     {"Int16", VtuType::Int16},
-      {"UInt16", VtuType::UInt16}, {"Int32", VtuType::Int32},     {"UInt32", VtuType::UInt32},
-      {"Int64", VtuType::Int64},   {"UInt64", VtuType::UInt64},   {"Float32", VtuType::Float32},
-      {"Float64", VtuType::Float64}};
-  for (const auto& [name, t] : kTypes)
-    if (s == name) return t;
-  return std::nullopt;
-}
-
-size_t type_size(VtuType t) {
-  switch (t) {
-    case VtuType::Int8: case VtuType::UInt8: return 1;
-    case VtuType::Int16: case VtuType::UInt16: return 2;
-    case VtuType::Int32: case VtuType::UInt32: case VtuType::Float32: return 4;
-    default: return 8;
-  }
-}
-bool is_float(VtuType t) { return t == VtuType::Float32 || t == VtuType::Float64; }
-
-template <class T>
-T load(const char* p) {
-  T v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-
-// Element i of a little-endian binary array, as double (exact for every integer type up to 2^53).
-double binary_as_double(VtuType t, const char* p) {
-  switch (t) {
-    case VtuType::Int8: return load<int8_t>(p);
-    case VtuType::UInt8: return load<uint8_t>(p);
-    case VtuType::Int16: return load<int16_t>(p);
-    case VtuType::UInt16: return load<uint16_t>(p);
-    case VtuType::Int32: return load<int32_t>(p);
-    case VtuType::UInt32: return load<uint32_t>(p);
-    case VtuType::Int64: return double(load<int64_t>(p));
-    case VtuType::UInt64: return double(load<uint64_t>(p));
-    case VtuType::Float32: return load<float>(p);
-    case VtuType::Float64: return load<double>(p);
-  }
-  return 0;
-}
-
-// Integer element; false when it does not fit int64.
-bool binary_as_int(VtuType t, const char* p, int64_t& out) {
-  switch (t) {
-    case VtuType::Int64: out = load<int64_t>(p); return true;
-    case VtuType::UInt64: {
-      uint64_t u = load<uint64_t>(p);
-      out = static_cast<int64_t>(u);
-      return u <= uint64_t(INT64_MAX);
-    }
-    default: out = static_cast<int64_t>(binary_as_double(t, p)); return true;
-  }
-}
-
 // One DataArray as the file declares it; `begin, end` is its inline text (ascii or base64).
 struct ArraySpec {
   std::string_view parent, name, format;
-  VtuType type = VtuType::Float64;
+  ScalarType type = ScalarType::Float64;
   int64_t ncomp = 1;
   size_t begin = 0, end = 0;
   uint64_t offset = 0;  // appended: from just past the '_' of <AppendedData>
@@ -634,7 +460,7 @@ class VtuReader {
   }
 
   struct Array {
-    VtuType type;
+    ScalarType type;
     bool ascii;
     size_t begin, end;  // ascii: the text
     std::string bytes;  // binary: the data
@@ -688,7 +514,7 @@ class VtuReader {
     }
     std::tie(s.begin, s.end) = array_text(t);
     if (!wanted(s)) return;
-    auto type = vtu_type(t.attr("type").value_or(""));
+    auto type = scalar_from_vtk_name(t.attr("type").value_or(""));
     if (!type) xml_.fail(ErrorKind::UnsupportedFormat, "DataArray type " + quote_token(t.attr("type").value_or("")) + " is not supported");
     s.type = *type;
     if (auto c = t.attr("NumberOfComponents"); c && (!parse_int(*c, s.ncomp) || s.ncomp < 1 || s.ncomp > 64))
@@ -751,18 +577,12 @@ class VtuReader {
   }
 
   void set_binary(Array& a, std::string bytes, const ArraySpec& s) {
-    const size_t size = type_size(a.type);
+    const size_t size = scalar_size(a.type);
     if (bytes.size() % size != 0)
       throw Error(ErrorKind::Garbage, where(s).where + ": " + std::to_string(bytes.size()) +
-                                          " bytes are not a whole number of " + std::string(data_type_name(a.type)), path_);
+                                          " bytes are not a whole number of " + std::string(scalar_vtk_name(a.type)), path_);
     a.count = bytes.size() / size;
     a.bytes = std::move(bytes);
-  }
-
-  static std::string_view data_type_name(VtuType t) {
-    static constexpr const char* kNames[] = {"Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64", "UInt64",
-                                             "Float32", "Float64"};
-    return kNames[static_cast<int>(t)];
   }
 
   void use(const ArraySpec& s, Array& a) {
@@ -807,10 +627,10 @@ class VtuReader {
     }
     expect_count(a, 3 * n, "Points");
     mesh_.vertices.resize(n);
-    const size_t size = type_size(a.type);
+    const size_t size = scalar_size(a.type);
     for (size_t i = 0; i < n; ++i)
       for (int k = 0; k < 3; ++k) {
-        double v = binary_as_double(a.type, a.bytes.data() + (3 * i + size_t(k)) * size);
+        double v = load_scalar(a.type, a.bytes.data() + (3 * i + size_t(k)) * size, false);
         if (!std::isfinite(v))
           throw Error(ErrorKind::NonFinite, path_ + ": point " + std::to_string(i) + " is not finite", path_, {int64_t(i)});
         mesh_.vertices[i][k] = v;
@@ -819,14 +639,14 @@ class VtuReader {
 
   // Integer arrays; `expected` < 0: any length. Floating types only where `allow_float` (and integral).
   std::vector<int64_t> read_ints(Array& a, int64_t expected, const char* what, bool allow_float = false) {
-    if (is_float(a.type) && !allow_float) xml_.fail(ErrorKind::Garbage, std::string(what) + " must have an integer type");
+    if (scalar_is_float(a.type) && !allow_float) xml_.fail(ErrorKind::Garbage, std::string(what) + " must have an integer type");
     std::vector<int64_t> out;
     if (a.ascii) {
       Cursor in(path_, data_, a.begin, a.end);
       if (expected >= 0) in.check_count(expected, 2, what);
       out.reserve(expected >= 0 ? size_t(expected) : in.remaining() / 2);
       while (!in.at_end() && (expected < 0 || int64_t(out.size()) < expected)) {
-        if (is_float(a.type)) {
+        if (scalar_is_float(a.type)) {
           double v = in.real(what);
           if (v != std::floor(v) || std::fabs(v) > 9e15) in.fail(ErrorKind::Garbage, std::string(what) + " is not an integer");
           out.push_back(int64_t(v));
@@ -840,14 +660,14 @@ class VtuReader {
     }
     if (expected >= 0) expect_count(a, size_t(expected), what);
     out.resize(a.count);
-    const size_t size = type_size(a.type);
+    const size_t size = scalar_size(a.type);
     for (size_t i = 0; i < a.count; ++i) {
       const char* p = a.bytes.data() + i * size;
-      if (is_float(a.type)) {
-        double v = binary_as_double(a.type, p);
+      if (scalar_is_float(a.type)) {
+        double v = load_scalar(a.type, p, false);
         if (v != std::floor(v) || std::fabs(v) > 9e15) xml_.fail(ErrorKind::Garbage, std::string(what) + " is not an integer");
         out[i] = int64_t(v);
-      } else if (!binary_as_int(a.type, p, out[i])) {
+      } else if (!load_integer(a.type, p, false, out[i])) {
         xml_.fail(ErrorKind::Garbage, std::string(what) + " value out of range");
       }
     }

@@ -91,67 +91,6 @@ void Base64Writer::finish() {
 
 // ---- Input ---------------------------------------------------------------------------------------
 
-std::string read_whole_file(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw Error(ErrorKind::Unreadable, "cannot open " + path + ": " + std::strerror(errno), path);
-  struct stat st {};
-  if (::fstat(::fileno(f), &st) != 0 || S_ISDIR(st.st_mode)) {
-    std::fclose(f);
-    throw Error(ErrorKind::Unreadable, "cannot read " + path + ": not a regular file", path);
-  }
-  std::string data;
-  if (st.st_size > 0) data.reserve(static_cast<size_t>(st.st_size));
-  char buf[1 << 16];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) data.append(buf, n);
-  bool bad = std::ferror(f);
-  std::fclose(f);
-  if (bad) throw Error(ErrorKind::Unreadable, "cannot read " + path + ": I/O error", path);
-  return data;
-}
-
-std::string quote_token(std::string_view s) {
-  std::string out = "'";
-  for (size_t i = 0; i < s.size() && i < 40; ++i) {
-    unsigned char c = static_cast<unsigned char>(s[i]);
-    if (c >= 32 && c < 127) {
-      out += static_cast<char>(c);
-    } else {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", c);
-      out += hex;
-    }
-  }
-  if (s.size() > 40) out += "...";
-  return out + "'";
-}
-
-int64_t line_of(std::string_view data, size_t pos) {
-  pos = std::min(pos, data.size());
-  return 1 + std::count(data.begin(), data.begin() + static_cast<std::ptrdiff_t>(pos), '\n');
-}
-
-bool parse_int(std::string_view s, int64_t& out) {
-  if (!s.empty() && s[0] == '+') s.remove_prefix(1);
-  if (s.empty()) return false;
-  auto r = std::from_chars(s.data(), s.data() + s.size(), out);
-  return r.ec == std::errc() && r.ptr == s.data() + s.size();
-}
-
-bool parse_double(std::string_view s, double& out) {
-  if (!s.empty() && s[0] == '+') s.remove_prefix(1);
-  if (s.empty() || s.size() > 400) return false;
-  auto r = std::from_chars(s.data(), s.data() + s.size(), out);
-  if (r.ptr != s.data() + s.size()) return false;
-  if (r.ec == std::errc::result_out_of_range) {
-    // from_chars leaves `out` unset on overflow and underflow; strtod tells which (inf, or a tiny value).
-    std::string copy(s);
-    out = std::strtod(copy.c_str(), nullptr);
-    return true;
-  }
-  return r.ec == std::errc();
-}
-
 static bool is_space(char c) { return c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
 
 Cursor::Cursor(const std::string& file, std::string_view data, size_t begin, size_t end)

@@ -10,6 +10,8 @@
 #include "core/error.h"
 #include "core/hex_mesh.h"
 #include "io/hex_mesh_io.h"
+#include "io/read_file.h"
+#include "io/text_parse.h"
 
 namespace hexref::detail {
 
@@ -68,9 +70,6 @@ class Base64Writer {
 
 // ---- Input ---------------------------------------------------------------------------------------
 
-// The whole file, or Error(Unreadable).
-std::string read_whole_file(const std::string& path);
-
 // A whitespace-separated token reader over [begin, end) of a file's bytes. Every failure is an
 // hexref::Error naming the file and the line; nothing here allocates in proportion to a count it read.
 class Cursor {
@@ -103,11 +102,7 @@ class Cursor {
   char comment_ = 0;
 };
 
-// Number parsing shared by the line-based readers. Return false when `s` is not (entirely) a number.
-bool parse_int(std::string_view s, int64_t& out);
-bool parse_double(std::string_view s, double& out);  // nan/inf parse (the caller decides)
-std::string quote_token(std::string_view s);        // for messages: printable, at most 40 characters
-int64_t line_of(std::string_view data, size_t pos); // 1-based
+// parse_int, parse_double, quote_token, line_of: io/text_parse.h.
 
 // ---- Mesh checks ---------------------------------------------------------------------------------
 

@@ -33,7 +33,7 @@ void write_body(detail::OutBuffer& out, const std::string& format, const HexMesh
 }
 
 void read_sidecar(const std::string& path, HexMesh& mesh) {
-  std::string data = detail::read_whole_file(path);
+  std::string data = read_whole_file(path);
   detail::Cursor in(path, data);
   in.expect("hanging");
   detail::read_hanging(in, mesh);
@@ -126,7 +126,7 @@ HexMesh read_hex_mesh(const std::string& path) {
     throw Error(ErrorKind::UnsupportedFormat,
                 "cannot read " + path + ": unknown extension (use " + hex_mesh_extensions() + ")", path);
   if (format == "exo") return read_hex_mesh_from_bytes("", path);  // the same refusal, before opening the file
-  const std::string data = detail::read_whole_file(path);
+  const std::string data = read_whole_file(path);
   HexMesh mesh = read_hex_mesh_from_bytes(data, path);
   if (format != "hex" && exists(hanging_sidecar_path(path))) {
     read_sidecar(hanging_sidecar_path(path), mesh);

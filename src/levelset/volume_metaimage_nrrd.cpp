@@ -40,12 +40,12 @@ void check_diagonal(const std::vector<double>& m, const std::string& file, const
         fail(ErrorKind::UnsupportedFormat, file, field + " is not diagonal: only axis-aligned grids are read");
 }
 
-SampleType metaimage_type(const std::string& t, const std::string& file) {
-  static const std::map<std::string, SampleType> kTypes = {
-      {"MET_CHAR", SampleType::Int8},     {"MET_UCHAR", SampleType::UInt8},   {"MET_SHORT", SampleType::Int16},
-      {"MET_USHORT", SampleType::UInt16}, {"MET_INT", SampleType::Int32},     {"MET_UINT", SampleType::UInt32},
-      {"MET_LONG", SampleType::Int32},    {"MET_ULONG", SampleType::UInt32},  {"MET_FLOAT", SampleType::Float32},
-      {"MET_DOUBLE", SampleType::Float64}};
+ScalarType metaimage_type(const std::string& t, const std::string& file) {
+  static const std::map<std::string, ScalarType> kTypes = {
+      {"MET_CHAR", ScalarType::Int8},     {"MET_UCHAR", ScalarType::UInt8},   {"MET_SHORT", ScalarType::Int16},
+      {"MET_USHORT", ScalarType::UInt16}, {"MET_INT", ScalarType::Int32},     {"MET_UINT", ScalarType::UInt32},
+      {"MET_LONG", ScalarType::Int32},    {"MET_ULONG", ScalarType::UInt32},  {"MET_FLOAT", ScalarType::Float32},
+      {"MET_DOUBLE", ScalarType::Float64}};
   auto it = kTypes.find(trim(t));
   if (it == kTypes.end()) fail(ErrorKind::UnsupportedFormat, file, "ElementType '" + trim(t) + "' is not read");
   return it->second;
@@ -54,7 +54,7 @@ SampleType metaimage_type(const std::string& t, const std::string& file) {
 }  // namespace
 
 ScalarVolume read_metaimage(const std::string& path) {
-  const std::string text = read_all(path);
+  const std::string text = read_whole_file(path);
   std::map<std::string, std::string> field;
   size_t pos = 0, data_offset = std::string::npos;
   int line_no = 0;
@@ -108,7 +108,7 @@ ScalarVolume read_metaimage(const std::string& path) {
       for (int a = 0; a < 3; ++a)
         if (m[4 * a] != 1) fail(ErrorKind::UnsupportedFormat, path, std::string(key) + " flips or scales an axis");
     }
-  const SampleType type = metaimage_type(need("ElementType"), path);
+  const ScalarType type = metaimage_type(need("ElementType"), path);
   bool big = false;
   for (const char* key : {"ElementByteOrderMSB", "BinaryDataByteOrderMSB"})
     if (field.count(key)) big = boolean_field(field[key], path, key);
@@ -116,14 +116,14 @@ ScalarVolume read_metaimage(const std::string& path) {
     fail(ErrorKind::UnsupportedFormat, path, "BinaryData = False (ascii MetaImage) is not read");
   const bool compressed = field.count("CompressedData") && boolean_field(field["CompressedData"], path, "CompressedData");
   const std::string data_name = need("ElementDataFile");
-  const int64_t bytes = v.count() * sample_size(type);
+  const int64_t bytes = v.count() * scalar_size(type);
   std::string data;
   if (data_name == "LOCAL") {
     data = text.substr(data_offset);
   } else {
     if (data_name == "LIST" || data_name.find('%') != std::string::npos)
       fail(ErrorKind::UnsupportedFormat, path, "ElementDataFile lists of slice files are not read");
-    data = read_all(sibling_path(path, data_name));
+    data = read_whole_file(sibling_path(path, data_name));
   }
   const std::string& data_file = data_name == "LOCAL" ? path : sibling_path(path, data_name);
   if (compressed) data = inflate_bytes(data, bytes, data_file);
@@ -146,18 +146,18 @@ ScalarVolume read_metaimage(const std::string& path) {
 
 namespace {
 
-SampleType nrrd_type(const std::string& t, const std::string& file) {
-  static const std::map<std::string, SampleType> kTypes = {
-      {"signed char", SampleType::Int8},   {"int8", SampleType::Int8},       {"int8_t", SampleType::Int8},
-      {"uchar", SampleType::UInt8},        {"unsigned char", SampleType::UInt8}, {"uint8", SampleType::UInt8},
-      {"uint8_t", SampleType::UInt8},      {"short", SampleType::Int16},     {"short int", SampleType::Int16},
-      {"signed short", SampleType::Int16}, {"signed short int", SampleType::Int16}, {"int16", SampleType::Int16},
-      {"int16_t", SampleType::Int16},      {"ushort", SampleType::UInt16},   {"unsigned short", SampleType::UInt16},
-      {"unsigned short int", SampleType::UInt16}, {"uint16", SampleType::UInt16}, {"uint16_t", SampleType::UInt16},
-      {"int", SampleType::Int32},          {"signed int", SampleType::Int32}, {"int32", SampleType::Int32},
-      {"int32_t", SampleType::Int32},      {"uint", SampleType::UInt32},     {"unsigned int", SampleType::UInt32},
-      {"uint32", SampleType::UInt32},      {"uint32_t", SampleType::UInt32}, {"float", SampleType::Float32},
-      {"double", SampleType::Float64}};
+ScalarType nrrd_type(const std::string& t, const std::string& file) {
+  static const std::map<std::string, ScalarType> kTypes = {
+      {"signed char", ScalarType::Int8},   {"int8", ScalarType::Int8},       {"int8_t", ScalarType::Int8},
+      {"uchar", ScalarType::UInt8},        {"unsigned char", ScalarType::UInt8}, {"uint8", ScalarType::UInt8},
+      {"uint8_t", ScalarType::UInt8},      {"short", ScalarType::Int16},     {"short int", ScalarType::Int16},
+      {"signed short", ScalarType::Int16}, {"signed short int", ScalarType::Int16}, {"int16", ScalarType::Int16},
+      {"int16_t", ScalarType::Int16},      {"ushort", ScalarType::UInt16},   {"unsigned short", ScalarType::UInt16},
+      {"unsigned short int", ScalarType::UInt16}, {"uint16", ScalarType::UInt16}, {"uint16_t", ScalarType::UInt16},
+      {"int", ScalarType::Int32},          {"signed int", ScalarType::Int32}, {"int32", ScalarType::Int32},
+      {"int32_t", ScalarType::Int32},      {"uint", ScalarType::UInt32},     {"unsigned int", ScalarType::UInt32},
+      {"uint32", ScalarType::UInt32},      {"uint32_t", ScalarType::UInt32}, {"float", ScalarType::Float32},
+      {"double", ScalarType::Float64}};
   auto it = kTypes.find(lower(trim(t)));
   if (it == kTypes.end()) fail(ErrorKind::UnsupportedFormat, file, "type '" + trim(t) + "' is not read");
   return it->second;
@@ -179,7 +179,7 @@ std::vector<double> nrrd_vectors(const std::string& value, const std::string& fi
 }  // namespace
 
 ScalarVolume read_nrrd(const std::string& path) {
-  const std::string text = read_all(path);
+  const std::string text = read_whole_file(path);
   if (text.compare(0, 4, "NRRD") != 0) fail(ErrorKind::Garbage, path, "does not start with the NRRD magic");
   std::string line;
   size_t pos = next_line(text, 0, line);
@@ -206,7 +206,7 @@ ScalarVolume read_nrrd(const std::string& path) {
     return it->second;
   };
   ScalarVolume v;
-  const SampleType type = nrrd_type(need("type"), path);
+  const ScalarType type = nrrd_type(need("type"), path);
   const int64_t dimension = parse_count(need("dimension"), path, "dimension");
   std::vector<std::string> sizes = split_words(need("sizes"));
   if (static_cast<int64_t>(sizes.size()) != dimension) fail(ErrorKind::Garbage, path, "'sizes' does not match 'dimension'");
@@ -244,7 +244,7 @@ ScalarVolume read_nrrd(const std::string& path) {
   }
   const std::string encoding = lower(need("encoding"));
   bool big = false;
-  if (sample_size(type) > 1 && encoding != "ascii" && encoding != "text" && encoding != "txt") {
+  if (scalar_size(type) > 1 && encoding != "ascii" && encoding != "text" && encoding != "txt") {
     const std::string e = lower(need("endian"));
     if (e != "big" && e != "little") fail(ErrorKind::Garbage, path, "endian must be big or little, not '" + e + "'");
     big = e == "big";
@@ -255,7 +255,7 @@ ScalarVolume read_nrrd(const std::string& path) {
     if (name.rfind("LIST", 0) == 0 || name.find('%') != std::string::npos || split_words(name).size() != 1)
       fail(ErrorKind::UnsupportedFormat, path, "'data file' lists of slice files are not read");
     data_file = sibling_path(path, name);
-    data = read_all(data_file);
+    data = read_whole_file(data_file);
   } else {
     data = text.substr(pos);
   }
@@ -270,7 +270,7 @@ ScalarVolume read_nrrd(const std::string& path) {
     }
     data.erase(0, p);
   }
-  const int64_t bytes = v.count() * sample_size(type);
+  const int64_t bytes = v.count() * scalar_size(type);
   if (encoding == "gzip" || encoding == "gz") {
     data = inflate_bytes(data, -1, data_file);
     v.format = "nrrd-gzip";

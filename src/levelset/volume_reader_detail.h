@@ -4,12 +4,12 @@
 #include <string>
 #include <vector>
 
+#include "io/read_file.h"
 #include "levelset/volume_readers.h"
 
 namespace hexref::volume_detail {
 
 [[noreturn]] void fail(ErrorKind kind, const std::string& file, const std::string& what);
-std::string read_all(const std::string& path);  // Unreadable when it cannot be opened
 std::string trim(const std::string& s);
 std::string lower(std::string s);
 std::vector<std::string> split_words(const std::string& s);  // on whitespace (and commas when allowed)

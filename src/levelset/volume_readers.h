@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "io/scalar_type.h"
 #include "levelset/scalar_volume.h"
 
 namespace hexref {
@@ -28,10 +29,8 @@ ScalarVolume read_nrrd(const std::string& path);
 ScalarVolume read_vtk_structured_points(const std::string& path);
 ScalarVolume read_vti(const std::string& path);
 
-enum class SampleType { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
-int sample_size(SampleType t);
 // Decodes exactly `count` samples from the front of `bytes` (Truncated when there are fewer bytes).
-std::vector<double> decode_samples(const std::string& bytes, size_t offset, SampleType type, bool big_endian,
+std::vector<double> decode_samples(const std::string& bytes, size_t offset, ScalarType type, bool big_endian,
                                    int64_t count, const std::string& file);
 // zlib or gzip stream (detected from its header) to bytes; Garbage when the stream is corrupt or does not give
 // exactly `expected` bytes (expected < 0: any length).

@@ -4,14 +4,12 @@
 #include <algorithm>
 #include <bit>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "core/error.h"
+#include "io/text_parse.h"
 #include "levelset/volume_reader_detail.h"
 
 namespace hexref {
@@ -20,17 +18,6 @@ namespace volume_detail {
 
 void fail(ErrorKind kind, const std::string& file, const std::string& what) {
   throw Error(kind, file + ": " + what, file);
-}
-
-std::string read_all(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) fail(ErrorKind::Unreadable, path, "is a folder");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(ErrorKind::Unreadable, path, "cannot open");
-  std::ostringstream s;
-  s << in.rdbuf();
-  if (in.bad()) fail(ErrorKind::Unreadable, path, "read error");
-  return s.str();
 }
 
 std::string trim(const std::string& s) {
@@ -62,19 +49,14 @@ std::vector<std::string> split_words(const std::string& s) {
 
 double parse_double(const std::string& word, const std::string& file, const std::string& field) {
   double d = 0;
-  const char* end = word.data() + word.size();
-  auto [p, ec] = std::from_chars(word.data() + (word.size() && word[0] == '+' ? 1 : 0), end, d);
-  if (ec != std::errc() || p != end || !std::isfinite(d))
+  if (!hexref::parse_double(word, d) || !std::isfinite(d))
     fail(ErrorKind::Garbage, file, field + ": '" + word + "' is not a finite number");
   return d;
 }
 
 int64_t parse_count(const std::string& word, const std::string& file, const std::string& field) {
   int64_t n = 0;
-  const char* end = word.data() + word.size();
-  auto [p, ec] = std::from_chars(word.data(), end, n);
-  if (ec != std::errc() || p != end || n < 1)
-    fail(ErrorKind::Garbage, file, field + ": '" + word + "' is not a positive integer");
+  if (!parse_int(word, n) || n < 1) fail(ErrorKind::Garbage, file, field + ": '" + word + "' is not a positive integer");
   return n;
 }
 
@@ -127,10 +109,8 @@ std::vector<double> parse_ascii_values(const std::string& text, size_t offset, s
     }
     size_t j = i;
     while (j < end && !std::isspace(static_cast<unsigned char>(text[j]))) ++j;
-    double d = 0;
-    const char* b = text.data() + i + (text[i] == '+' ? 1 : 0);
-    auto [p, ec] = std::from_chars(b, text.data() + j, d);
-    if (ec != std::errc() || p != text.data() + j)
+    double d = 0;  // nan, inf and overflow parse: finish_volume reports the sample NonFinite
+    if (!hexref::parse_double(std::string_view(text).substr(i, j - i), d))
       fail(ErrorKind::Garbage, file, "value " + std::to_string(out.size()) + " '" + text.substr(i, std::min<size_t>(j - i, 20)) +
                                          "' is not a number");
     out.push_back(d);
@@ -145,50 +125,16 @@ std::vector<double> parse_ascii_values(const std::string& text, size_t offset, s
 
 using volume_detail::fail;
 
-int sample_size(SampleType t) {
-  switch (t) {
-    case SampleType::Int8: case SampleType::UInt8: return 1;
-    case SampleType::Int16: case SampleType::UInt16: return 2;
-    case SampleType::Int32: case SampleType::UInt32: case SampleType::Float32: return 4;
-    case SampleType::Float64: return 8;
-  }
-  return 1;
-}
-
-namespace {
-template <class T>
-double load(const unsigned char* p, bool swap) {
-  unsigned char b[sizeof(T)];
-  std::memcpy(b, p, sizeof(T));
-  if (swap) std::reverse(b, b + sizeof(T));
-  T v;
-  std::memcpy(&v, b, sizeof(T));
-  return static_cast<double>(v);
-}
-}  // namespace
-
-std::vector<double> decode_samples(const std::string& bytes, size_t offset, SampleType type, bool big_endian,
+std::vector<double> decode_samples(const std::string& bytes, size_t offset, ScalarType type, bool big_endian,
                                    int64_t count, const std::string& file) {
-  const int64_t size = sample_size(type);
+  const int64_t size = scalar_size(type);
   const int64_t have = offset <= bytes.size() ? static_cast<int64_t>(bytes.size() - offset) : 0;
   if (have / size < count)
     fail(ErrorKind::Truncated, file, "has " + std::to_string(have) + " data bytes, the grid needs " +
                                          std::to_string(count * size));
-  const bool swap = big_endian != (std::endian::native == std::endian::big);
   std::vector<double> out(static_cast<size_t>(count));
-  const auto* p = reinterpret_cast<const unsigned char*>(bytes.data()) + offset;
-  for (int64_t i = 0; i < count; ++i, p += size) {
-    switch (type) {
-      case SampleType::Int8: out[i] = load<int8_t>(p, false); break;
-      case SampleType::UInt8: out[i] = load<uint8_t>(p, false); break;
-      case SampleType::Int16: out[i] = load<int16_t>(p, swap); break;
-      case SampleType::UInt16: out[i] = load<uint16_t>(p, swap); break;
-      case SampleType::Int32: out[i] = load<int32_t>(p, swap); break;
-      case SampleType::UInt32: out[i] = load<uint32_t>(p, swap); break;
-      case SampleType::Float32: out[i] = load<float>(p, swap); break;
-      case SampleType::Float64: out[i] = load<double>(p, swap); break;
-    }
-  }
+  const char* p = bytes.data() + offset;
+  for (int64_t i = 0; i < count; ++i, p += size) out[size_t(i)] = load_scalar(type, p, big_endian);
   return out;
 }
 

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
+#include <optional>
 
 #include "core/error.h"
 #include "io/vtk_binary.h"
+#include "io/xml_scanner.h"
 #include "levelset/volume_reader_detail.h"
 
 namespace hexref {
@@ -14,27 +16,25 @@ using namespace volume_detail;
 
 namespace {
 
-SampleType vtk_legacy_type(const std::string& t, const std::string& file) {
-  static const std::map<std::string, SampleType> kTypes = {
-      {"char", SampleType::Int8},    {"unsigned_char", SampleType::UInt8}, {"short", SampleType::Int16},
-      {"unsigned_short", SampleType::UInt16}, {"int", SampleType::Int32}, {"unsigned_int", SampleType::UInt32},
-      {"float", SampleType::Float32}, {"double", SampleType::Float64},  {"vtktypeint8", SampleType::Int8},
-      {"vtktypeuint8", SampleType::UInt8}, {"vtktypeint16", SampleType::Int16}, {"vtktypeuint16", SampleType::UInt16},
-      {"vtktypeint32", SampleType::Int32}, {"vtktypeuint32", SampleType::UInt32}, {"vtktypefloat32", SampleType::Float32},
-      {"vtktypefloat64", SampleType::Float64}};
+ScalarType vtk_legacy_type(const std::string& t, const std::string& file) {
+  static const std::map<std::string, ScalarType> kTypes = {
+      {"char", ScalarType::Int8},    {"unsigned_char", ScalarType::UInt8}, {"short", ScalarType::Int16},
+      {"unsigned_short", ScalarType::UInt16}, {"int", ScalarType::Int32}, {"unsigned_int", ScalarType::UInt32},
+      {"float", ScalarType::Float32}, {"double", ScalarType::Float64},  {"vtktypeint8", ScalarType::Int8},
+      {"vtktypeuint8", ScalarType::UInt8}, {"vtktypeint16", ScalarType::Int16}, {"vtktypeuint16", ScalarType::UInt16},
+      {"vtktypeint32", ScalarType::Int32}, {"vtktypeuint32", ScalarType::UInt32}, {"vtktypefloat32", ScalarType::Float32},
+      {"vtktypefloat64", ScalarType::Float64}};
   auto it = kTypes.find(lower(t));
   if (it == kTypes.end()) fail(ErrorKind::UnsupportedFormat, file, "data type '" + t + "' is not read");
   return it->second;
 }
 
-SampleType vtk_xml_type(const std::string& t, const std::string& file) {
-  static const std::map<std::string, SampleType> kTypes = {
-      {"Int8", SampleType::Int8},     {"UInt8", SampleType::UInt8},     {"Int16", SampleType::Int16},
-      {"UInt16", SampleType::UInt16}, {"Int32", SampleType::Int32},     {"UInt32", SampleType::UInt32},
-      {"Float32", SampleType::Float32}, {"Float64", SampleType::Float64}, {"Char", SampleType::Int8}};
-  auto it = kTypes.find(t);
-  if (it == kTypes.end()) fail(ErrorKind::UnsupportedFormat, file, "DataArray type '" + t + "' is not read");
-  return it->second;
+// VTK XML's names (io/scalar_type.h) and the old "Char"; 64-bit integers are not samples hexref reads (a double
+// does not hold them all).
+ScalarType vtk_xml_type(const std::string& t, const std::string& file) {
+  const std::optional<ScalarType> type = t == "Char" ? ScalarType::Int8 : scalar_from_vtk_name(t);
+  if (!type || scalar_is_64bit_integer(*type)) fail(ErrorKind::UnsupportedFormat, file, "DataArray type '" + t + "' is not read");
+  return *type;
 }
 
 // Reads the next line (without its end of line) from pos.
@@ -51,7 +51,7 @@ bool get_line(const std::string& text, size_t& pos, std::string& line) {
 }  // namespace
 
 ScalarVolume read_vtk_structured_points(const std::string& path) {
-  const std::string text = read_all(path);
+  const std::string text = read_whole_file(path);
   size_t pos = 0;
   std::string line;
   if (!get_line(text, pos, line) || line.rfind("# vtk DataFile", 0) != 0)
@@ -63,7 +63,7 @@ ScalarVolume read_vtk_structured_points(const std::string& path) {
   ScalarVolume v;
   bool have_dims = false, have_dataset = false;
   int64_t point_data = -1;
-  SampleType type = SampleType::Float32;
+  ScalarType type = ScalarType::Float32;
   bool have_scalars = false;
   while (get_line(text, pos, line)) {
     const std::vector<std::string> w = split_words(line);
@@ -125,56 +125,9 @@ ScalarVolume read_vtk_structured_points(const std::string& path) {
 
 namespace {
 
-struct XmlTag {
-  std::string name;
-  std::map<std::string, std::string> attr;
-  size_t end = 0;  // offset after '>'
-  bool self_closing = false;
-};
-
-// The next start tag at or after pos (skipping <?...?>, comments and end tags); false when none.
-bool next_tag(const std::string& text, size_t& pos, XmlTag& tag, const std::string& file) {
-  while (true) {
-    const size_t lt = text.find('<', pos);
-    if (lt == std::string::npos) return false;
-    if (text.compare(lt, 4, "<!--") == 0) {
-      const size_t e = text.find("-->", lt);
-      if (e == std::string::npos) fail(ErrorKind::Truncated, file, "comment not closed");
-      pos = e + 3;
-      continue;
-    }
-    const size_t gt = text.find('>', lt);
-    if (gt == std::string::npos) fail(ErrorKind::Truncated, file, "tag not closed");
-    if (text[lt + 1] == '?' || text[lt + 1] == '/' || text[lt + 1] == '!') {
-      pos = gt + 1;
-      continue;
-    }
-    tag = {};
-    size_t i = lt + 1;
-    while (i < gt && !std::isspace(static_cast<unsigned char>(text[i])) && text[i] != '/') tag.name += text[i++];
-    while (i < gt) {
-      while (i < gt && (std::isspace(static_cast<unsigned char>(text[i])) || text[i] == '/')) ++i;
-      if (i >= gt) break;
-      std::string key;
-      while (i < gt && text[i] != '=' && !std::isspace(static_cast<unsigned char>(text[i]))) key += text[i++];
-      while (i < gt && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
-      if (i >= gt || text[i] != '=') fail(ErrorKind::Garbage, file, "attribute '" + key + "' of <" + tag.name + "> has no value");
-      ++i;
-      while (i < gt && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
-      if (i >= gt || (text[i] != '"' && text[i] != '\''))
-        fail(ErrorKind::Garbage, file, "attribute '" + key + "' of <" + tag.name + "> is not quoted");
-      const char q = text[i++];
-      const size_t close = text.find(q, i);
-      if (close == std::string::npos || close > gt) fail(ErrorKind::Garbage, file, "attribute '" + key + "' not closed");
-      tag.attr[key] = text.substr(i, close - i);
-      i = close + 1;
-    }
-    tag.self_closing = text[gt - 1] == '/';
-    tag.end = gt + 1;
-    pos = gt + 1;
-    return true;
-  }
-}
+// An attribute's value, "" when absent (the reader treats both alike).
+std::string attr(const XmlTag& t, std::string_view key) { return std::string(t.attr(key).value_or("")); }
+bool has(const XmlTag& t, std::string_view key) { return t.attr(key).has_value(); }
 
 std::vector<int64_t> extent6(const std::string& s, const std::string& file, const std::string& field) {
   const std::vector<std::string> w = split_words(s);
@@ -228,22 +181,27 @@ std::string appended_base64_array(std::string_view encoded, const BinaryLayout& 
 }  // namespace
 
 ScalarVolume read_vti(const std::string& path) {
-  const std::string text = read_all(path);
-  size_t pos = 0;
+  const std::string text = read_whole_file(path);
+  XmlScanner xml(path, text);
   XmlTag tag;
-  if (!next_tag(text, pos, tag, path) || tag.name != "VTKFile") fail(ErrorKind::Garbage, path, "no <VTKFile> element");
-  if (tag.attr["type"] != "ImageData")
-    fail(ErrorKind::UnsupportedFormat, path, "VTKFile type '" + tag.attr["type"] + "' is not ImageData");
+  auto next_start_tag = [&] {  // end tags only close what the reader does not track
+    while (xml.next(tag))
+      if (!tag.closing) return true;
+    return false;
+  };
+  if (!next_start_tag() || tag.name != "VTKFile") fail(ErrorKind::Garbage, path, "no <VTKFile> element");
+  if (attr(tag, "type") != "ImageData")
+    fail(ErrorKind::UnsupportedFormat, path, "VTKFile type '" + attr(tag, "type") + "' is not ImageData");
   BinaryLayout layout;
-  layout.big_endian = tag.attr.count("byte_order") && tag.attr["byte_order"] == "BigEndian";
-  if (tag.attr.count("header_type")) {
-    const std::string h = tag.attr["header_type"];
+  layout.big_endian = has(tag, "byte_order") && attr(tag, "byte_order") == "BigEndian";
+  if (has(tag, "header_type")) {
+    const std::string h = attr(tag, "header_type");
     if (h == "UInt64") layout.header_bytes = 8;
     else if (h != "UInt32") fail(ErrorKind::UnsupportedFormat, path, "header_type '" + h + "' is not read");
   }
-  if (tag.attr.count("compressor") && !tag.attr["compressor"].empty()) {
-    if (tag.attr["compressor"] != "vtkZLibDataCompressor")
-      fail(ErrorKind::UnsupportedFormat, path, "compressor '" + tag.attr["compressor"] + "' is not read");
+  if (has(tag, "compressor") && !attr(tag, "compressor").empty()) {
+    if (attr(tag, "compressor") != "vtkZLibDataCompressor")
+      fail(ErrorKind::UnsupportedFormat, path, "compressor '" + attr(tag, "compressor") + "' is not read");
     layout.zlib = true;
   }
   ScalarVolume v;
@@ -252,20 +210,20 @@ ScalarVolume read_vti(const std::string& path) {
   bool in_point_data = false, have_array = false;
   std::string scalars_name;
   size_t array_text_end = 0;
-  while (next_tag(text, pos, tag, path)) {
+  while (next_start_tag()) {
     if (tag.name == "ImageData") {
-      whole = extent6(tag.attr["WholeExtent"], path, "WholeExtent");
-      if (tag.attr.count("Origin")) {
-        const auto o = parse_three(tag.attr["Origin"], path, "Origin");
+      whole = extent6(attr(tag, "WholeExtent"), path, "WholeExtent");
+      if (has(tag, "Origin")) {
+        const auto o = parse_three(attr(tag, "Origin"), path, "Origin");
         v.origin = {o[0], o[1], o[2]};
       }
-      if (tag.attr.count("Spacing")) {
-        const auto s = parse_three(tag.attr["Spacing"], path, "Spacing");
+      if (has(tag, "Spacing")) {
+        const auto s = parse_three(attr(tag, "Spacing"), path, "Spacing");
         v.spacing = {s[0], s[1], s[2]};
       }
-      if (tag.attr.count("Direction")) {
+      if (has(tag, "Direction")) {
         std::vector<double> m;
-        for (const auto& w : split_words(tag.attr["Direction"])) m.push_back(parse_double(w, path, "Direction"));
+        for (const auto& w : split_words(attr(tag, "Direction"))) m.push_back(parse_double(w, path, "Direction"));
         if (m.size() != 9) fail(ErrorKind::Garbage, path, "Direction needs 9 numbers");
         for (int r = 0; r < 3; ++r)
           for (int c = 0; c < 3; ++c)
@@ -273,15 +231,15 @@ ScalarVolume read_vti(const std::string& path) {
       }
     } else if (tag.name == "Piece") {
       if (whole.empty()) fail(ErrorKind::Garbage, path, "<Piece> before <ImageData>");
-      if (extent6(tag.attr["Extent"], path, "Extent") != whole)
+      if (extent6(attr(tag, "Extent"), path, "Extent") != whole)
         fail(ErrorKind::UnsupportedFormat, path, "a piece smaller than WholeExtent (several pieces) is not read");
     } else if (tag.name == "PointData") {
       in_point_data = true;
-      scalars_name = tag.attr.count("Scalars") ? tag.attr["Scalars"] : "";
+      scalars_name = has(tag, "Scalars") ? attr(tag, "Scalars") : "";
     } else if (tag.name == "CellData") {
       in_point_data = false;
     } else if (tag.name == "DataArray" && in_point_data && !have_array) {
-      if (scalars_name.empty() || tag.attr["Name"] == scalars_name) {
+      if (scalars_name.empty() || attr(tag, "Name") == scalars_name) {
         array = tag;
         have_array = true;
         array_text_end = text.find("</DataArray>", tag.end);
@@ -296,11 +254,11 @@ ScalarVolume read_vti(const std::string& path) {
   for (int a = 0; a < 3; ++a) v.dims[a] = whole[2 * a + 1] - whole[2 * a] + 1;
   // The extent's first index shifts the origin (a point's position is origin + index * spacing).
   v.origin = v.origin + Vec3{whole[0] * v.spacing.x, whole[2] * v.spacing.y, whole[4] * v.spacing.z};
-  if (array.attr.count("NumberOfComponents") && parse_count(array.attr["NumberOfComponents"], path, "NumberOfComponents") != 1)
+  if (has(array, "NumberOfComponents") && parse_count(attr(array, "NumberOfComponents"), path, "NumberOfComponents") != 1)
     fail(ErrorKind::UnsupportedFormat, path, "several components per sample are not read");
-  const SampleType type = vtk_xml_type(array.attr["type"], path);
-  const std::string format = array.attr.count("format") ? array.attr["format"] : "ascii";
-  const int64_t bytes = v.count() * sample_size(type);
+  const ScalarType type = vtk_xml_type(attr(array, "type"), path);
+  const std::string format = has(array, "format") ? attr(array, "format") : "ascii";
+  const int64_t bytes = v.count() * scalar_size(type);
   if (format == "ascii") {
     v.values = parse_ascii_values(text, array.end, array_text_end, v.count(), path, false);
     v.format = "vti-ascii";
@@ -311,10 +269,10 @@ ScalarVolume read_vti(const std::string& path) {
     v.format = layout.zlib ? "vti-binary-zlib" : "vti-binary";
   } else if (format == "appended") {
     if (tag.name != "AppendedData") fail(ErrorKind::Garbage, path, "format=\"appended\" but no <AppendedData>");
-    const std::string encoding = tag.attr.count("encoding") ? tag.attr["encoding"] : "raw";
+    const std::string encoding = has(tag, "encoding") ? attr(tag, "encoding") : "raw";
     const size_t underscore = text.find('_', tag.end);
     if (underscore == std::string::npos) fail(ErrorKind::Garbage, path, "<AppendedData> has no '_' marker");
-    const std::string off = array.attr["offset"];
+    const std::string off = attr(array, "offset");
     const int64_t offset = off == "0" ? 0 : parse_count(off, path, "offset");
     const size_t start = underscore + 1 + static_cast<size_t>(offset);
     if (start > text.size()) fail(ErrorKind::Truncated, path, "appended data end before the array's offset");

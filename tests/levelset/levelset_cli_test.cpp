@@ -61,7 +61,7 @@ TEST(LevelSetMesh, VolumeFileWithTwoIsovaluesGivesNestedRegions) {
         const double r = norm(v.point(i, j, k) - Vec3{14.25, 14.25, 14.25});
         v.values.push_back(std::round(std::clamp(3000 - 200 * r, 0.0, 3000.0)));
       }
-  const fs::path mhd = write_mhd(dir, "phantom", v, SampleType::Int16, true);
+  const fs::path mhd = write_mhd(dir, "phantom", v, ScalarType::Int16, true);
   const MeshRun run = mesh_run({}, dir / "phantom.vtu", {"--volume", mhd.string(), "--iso", "999.5", "--iso", "1999.5",
                                                         "--levels", "5", "--check", "full"});
   ASSERT_EQ(run.result.exit_code, 0) << run.result.output;

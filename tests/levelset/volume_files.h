@@ -24,20 +24,22 @@ inline void write_bytes(const std::filesystem::path& p, const std::string& bytes
 }
 
 // Samples of the given type and byte order.
-inline std::string encode(const std::vector<double>& values, SampleType type, bool big) {
+inline std::string encode(const std::vector<double>& values, ScalarType type, bool big) {
   std::string out;
   for (double v : values) {
     unsigned char b[8];
-    int n = sample_size(type);
+    int n = scalar_size(type);
     switch (type) {
-      case SampleType::Int8: { int8_t x = static_cast<int8_t>(v); std::memcpy(b, &x, 1); break; }
-      case SampleType::UInt8: { uint8_t x = static_cast<uint8_t>(v); std::memcpy(b, &x, 1); break; }
-      case SampleType::Int16: { int16_t x = static_cast<int16_t>(v); std::memcpy(b, &x, 2); break; }
-      case SampleType::UInt16: { uint16_t x = static_cast<uint16_t>(v); std::memcpy(b, &x, 2); break; }
-      case SampleType::Int32: { int32_t x = static_cast<int32_t>(v); std::memcpy(b, &x, 4); break; }
-      case SampleType::UInt32: { uint32_t x = static_cast<uint32_t>(v); std::memcpy(b, &x, 4); break; }
-      case SampleType::Float32: { float x = static_cast<float>(v); std::memcpy(b, &x, 4); break; }
-      case SampleType::Float64: { std::memcpy(b, &v, 8); break; }
+      case ScalarType::Int8: { int8_t x = static_cast<int8_t>(v); std::memcpy(b, &x, 1); break; }
+      case ScalarType::UInt8: { uint8_t x = static_cast<uint8_t>(v); std::memcpy(b, &x, 1); break; }
+      case ScalarType::Int16: { int16_t x = static_cast<int16_t>(v); std::memcpy(b, &x, 2); break; }
+      case ScalarType::UInt16: { uint16_t x = static_cast<uint16_t>(v); std::memcpy(b, &x, 2); break; }
+      case ScalarType::Int32: { int32_t x = static_cast<int32_t>(v); std::memcpy(b, &x, 4); break; }
+      case ScalarType::UInt32: { uint32_t x = static_cast<uint32_t>(v); std::memcpy(b, &x, 4); break; }
+      case ScalarType::Float32: { float x = static_cast<float>(v); std::memcpy(b, &x, 4); break; }
+      case ScalarType::Int64: { int64_t x = static_cast<int64_t>(v); std::memcpy(b, &x, 8); break; }
+      case ScalarType::UInt64: { uint64_t x = static_cast<uint64_t>(v); std::memcpy(b, &x, 8); break; }
+      case ScalarType::Float64: { std::memcpy(b, &v, 8); break; }
     }
     if (big != (std::endian::native == std::endian::big)) std::reverse(b, b + n);
     out.append(reinterpret_cast<char*>(b), n);
@@ -74,7 +76,7 @@ inline std::string base64(const std::string& data) {
   return out;
 }
 
-inline std::string uint32_le(uint32_t n) { return encode({static_cast<double>(n)}, SampleType::UInt32, false); }
+inline std::string uint32_le(uint32_t n) { return encode({static_cast<double>(n)}, ScalarType::UInt32, false); }
 
 // A small test volume: dims, spacing, origin and values that differ per sample.
 inline ScalarVolume test_volume(std::array<int64_t, 3> dims = {4, 3, 2}) {
@@ -90,21 +92,22 @@ inline std::string dims_text(const ScalarVolume& v) {
   return std::to_string(v.dims[0]) + " " + std::to_string(v.dims[1]) + " " + std::to_string(v.dims[2]);
 }
 
-inline const char* metaimage_type(SampleType t) {
+inline const char* metaimage_type(ScalarType t) {
   switch (t) {
-    case SampleType::Int8: return "MET_CHAR";
-    case SampleType::UInt8: return "MET_UCHAR";
-    case SampleType::Int16: return "MET_SHORT";
-    case SampleType::UInt16: return "MET_USHORT";
-    case SampleType::Int32: return "MET_INT";
-    case SampleType::UInt32: return "MET_UINT";
-    case SampleType::Float32: return "MET_FLOAT";
-    case SampleType::Float64: return "MET_DOUBLE";
+    case ScalarType::Int8: return "MET_CHAR";
+    case ScalarType::UInt8: return "MET_UCHAR";
+    case ScalarType::Int16: return "MET_SHORT";
+    case ScalarType::UInt16: return "MET_USHORT";
+    case ScalarType::Int32: return "MET_INT";
+    case ScalarType::UInt32: return "MET_UINT";
+    case ScalarType::Float32: return "MET_FLOAT";
+    case ScalarType::Float64: return "MET_DOUBLE";
+    case ScalarType::Int64: case ScalarType::UInt64: break;  // the volume readers do not read them
   }
   return "";
 }
 
-inline std::string metaimage_header(const ScalarVolume& v, SampleType t, bool big, const std::string& data_file,
+inline std::string metaimage_header(const ScalarVolume& v, ScalarType t, bool big, const std::string& data_file,
                                     bool compressed = false) {
   std::ostringstream h;
   h << "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = " << (big ? "True" : "False")
@@ -116,24 +119,12 @@ inline std::string metaimage_header(const ScalarVolume& v, SampleType t, bool bi
 }
 
 inline std::filesystem::path write_mhd(const std::filesystem::path& dir, const std::string& name, const ScalarVolume& v,
-                                       SampleType t = SampleType::Int16, bool big = false) {
+                                       ScalarType t = ScalarType::Int16, bool big = false) {
   write_bytes(dir / (name + ".raw"), encode(v.values, t, big));
   write_bytes(dir / (name + ".mhd"), metaimage_header(v, t, big, name + ".raw"));
   return dir / (name + ".mhd");
 }
 
-inline std::string vtk_xml_type(SampleType t) {
-  switch (t) {
-    case SampleType::Int8: return "Int8";
-    case SampleType::UInt8: return "UInt8";
-    case SampleType::Int16: return "Int16";
-    case SampleType::UInt16: return "UInt16";
-    case SampleType::Int32: return "Int32";
-    case SampleType::UInt32: return "UInt32";
-    case SampleType::Float32: return "Float32";
-    case SampleType::Float64: return "Float64";
-  }
-  return "";
-}
+inline std::string vtk_xml_type(ScalarType t) { return std::string(scalar_vtk_name(t)); }
 
 }  // namespace hexref::testing

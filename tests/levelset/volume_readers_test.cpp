@@ -32,24 +32,24 @@ ErrorKind kind_of(const fs::path& p) {
   return ErrorKind::InvariantViolated;
 }
 
-const SampleType kTypes[] = {SampleType::Int8,   SampleType::UInt8, SampleType::Int16,   SampleType::UInt16,
-                             SampleType::Int32,  SampleType::UInt32, SampleType::Float32, SampleType::Float64};
+const ScalarType kTypes[] = {ScalarType::Int8,   ScalarType::UInt8, ScalarType::Int16,   ScalarType::UInt16,
+                             ScalarType::Int32,  ScalarType::UInt32, ScalarType::Float32, ScalarType::Float64};
 
 TEST(VolumeReaders, MetaImageEveryTypeAndByteOrder) {
   const fs::path dir = scratch_dir("vol-mhd");
   ScalarVolume v = test_volume();
-  for (SampleType t : kTypes)
+  for (ScalarType t : kTypes)
     for (bool big : {false, true}) {
       ScalarVolume w = v;
       // Values that need the full width (and a sign) where the type has them, so a wrong order is visible.
       for (double& x : w.values) {
-        if (t == SampleType::Int16) x = x * 300 - 15000;
-        if (t == SampleType::UInt16) x = x * 600;
-        if (t == SampleType::Int32) x = x * 2e7 - 1e9;
-        if (t == SampleType::UInt32) x = x * 4e7;
-        if (t == SampleType::Float32) x = x * 0.25 - 3;
-        if (t == SampleType::Float64) x = x * 1e-3 - 1.0 / 3;
-        if (t == SampleType::Int8) x -= 50;
+        if (t == ScalarType::Int16) x = x * 300 - 15000;
+        if (t == ScalarType::UInt16) x = x * 600;
+        if (t == ScalarType::Int32) x = x * 2e7 - 1e9;
+        if (t == ScalarType::UInt32) x = x * 4e7;
+        if (t == ScalarType::Float32) x = x * 0.25 - 3;
+        if (t == ScalarType::Float64) x = x * 1e-3 - 1.0 / 3;
+        if (t == ScalarType::Int8) x -= 50;
       }
       const std::string name = std::string(metaimage_type(t)) + (big ? "-be" : "-le");
       const ScalarVolume got = read_volume(write_mhd(dir, name, w, t, big).string());
@@ -61,11 +61,11 @@ TEST(VolumeReaders, MetaImageEveryTypeAndByteOrder) {
 TEST(VolumeReaders, MetaImageCompressedAndAttached) {
   const fs::path dir = scratch_dir("vol-mha");
   const ScalarVolume v = test_volume();
-  const std::string raw = encode(v.values, SampleType::UInt16, true);
+  const std::string raw = encode(v.values, ScalarType::UInt16, true);
   write_bytes(dir / "z.zraw", gzip(raw, false));
-  write_bytes(dir / "z.mhd", metaimage_header(v, SampleType::UInt16, true, "z.zraw", true));
+  write_bytes(dir / "z.mhd", metaimage_header(v, ScalarType::UInt16, true, "z.zraw", true));
   expect_same(read_volume((dir / "z.mhd").string()), v);
-  write_bytes(dir / "a.mha", metaimage_header(v, SampleType::UInt16, true, "LOCAL") + raw);
+  write_bytes(dir / "a.mha", metaimage_header(v, ScalarType::UInt16, true, "LOCAL") + raw);
   expect_same(read_volume((dir / "a.mha").string()), v);
 }
 
@@ -82,13 +82,13 @@ std::string nrrd_header(const ScalarVolume& v, const std::string& type, const st
 TEST(VolumeReaders, NrrdRawGzipAsciiAndSpaceDirections) {
   const fs::path dir = scratch_dir("vol-nrrd");
   const ScalarVolume v = test_volume();
-  write_bytes(dir / "d.raw", encode(v.values, SampleType::Int16, true));
+  write_bytes(dir / "d.raw", encode(v.values, ScalarType::Int16, true));
   write_bytes(dir / "d.nhdr", nrrd_header(v, "short", "big", "raw", "d.raw"));
   ScalarVolume got = read_volume((dir / "d.nhdr").string());
   expect_same(got, v);
   EXPECT_EQ(got.format, "nrrd-raw");
   write_bytes(dir / "g.nrrd", nrrd_header(v, "float", "little", "gzip", "") + "\n" +
-                                  gzip(encode(v.values, SampleType::Float32, false)));
+                                  gzip(encode(v.values, ScalarType::Float32, false)));
   got = read_volume((dir / "g.nrrd").string());
   expect_same(got, v);
   EXPECT_EQ(got.format, "nrrd-gzip");
@@ -100,7 +100,7 @@ TEST(VolumeReaders, NrrdRawGzipAsciiAndSpaceDirections) {
   std::ostringstream h;
   h << "NRRD0005\ntype: uint8\ndimension: 3\nsizes: " << dims_text(v) << "\nspace: right-anterior-superior\n"
     << "space directions: (0.5,0,0) (0,1.25,0) (0,0,2)\nspace origin: (-1,2.5,10)\nencoding: raw\n\n";
-  write_bytes(dir / "s.nrrd", h.str() + encode(v.values, SampleType::UInt8, false));
+  write_bytes(dir / "s.nrrd", h.str() + encode(v.values, ScalarType::UInt8, false));
   expect_same(read_volume((dir / "s.nrrd").string()), v);
 }
 
@@ -122,7 +122,7 @@ TEST(VolumeReaders, LegacyVtkAsciiAndBinary) {
   ScalarVolume got = read_volume((dir / "a.vtk").string());
   expect_same(got, v);
   EXPECT_EQ(got.format, "vtk-ascii");
-  write_bytes(dir / "b.vtk", legacy_vtk(v, true, "unsigned_short") + encode(v.values, SampleType::UInt16, true) + "\n");
+  write_bytes(dir / "b.vtk", legacy_vtk(v, true, "unsigned_short") + encode(v.values, ScalarType::UInt16, true) + "\n");
   got = read_volume((dir / "b.vtk").string());
   expect_same(got, v);
   EXPECT_EQ(got.format, "vtk-binary");
@@ -147,7 +147,7 @@ std::string vti(const ScalarVolume& v, const std::string& attrs, const std::stri
 TEST(VolumeReaders, VtiAsciiBinaryAppendedCompressed) {
   const fs::path dir = scratch_dir("vol-vti");
   const ScalarVolume v = test_volume();
-  const std::string raw = encode(v.values, SampleType::Int32, false);
+  const std::string raw = encode(v.values, ScalarType::Int32, false);
   std::string ascii;
   for (double x : v.values) ascii += " " + std::to_string(static_cast<int>(x));
   struct Case { std::string name, file, format; };
@@ -173,7 +173,7 @@ TEST(VolumeReaders, VtiAsciiBinaryAppendedCompressed) {
   add("zlib", vti(v, le + " compressor=\"vtkZLibDataCompressor\"", "Int32", "format=\"binary\"", base64(zhead) + base64(z)),
       "vti-binary-zlib");
   // Big-endian with 64-bit headers, appended raw.
-  const std::string be_raw = encode(v.values, SampleType::Float64, true);
+  const std::string be_raw = encode(v.values, ScalarType::Float64, true);
   add("be64", vti(v, "byte_order=\"BigEndian\" header_type=\"UInt64\"", "Float64", "format=\"appended\" offset=\"0\"", "",
                   "<AppendedData encoding=\"raw\">_" + std::string(7, '\0') + std::string(1, char(be_raw.size())) + be_raw +
                       "</AppendedData>\n"),
@@ -189,33 +189,33 @@ TEST(VolumeReaders, VtiAsciiBinaryAppendedCompressed) {
 TEST(VolumeReaders, BadFilesGiveNamedErrors) {
   const fs::path dir = scratch_dir("vol-bad");
   const ScalarVolume v = test_volume();
-  const std::string raw = encode(v.values, SampleType::Int16, false);
+  const std::string raw = encode(v.values, ScalarType::Int16, false);
   auto mhd = [&](const std::string& name, const std::string& header, const std::string& data) {
     write_bytes(dir / (name + ".raw"), data);
     write_bytes(dir / (name + ".mhd"), header);
     return dir / (name + ".mhd");
   };
-  const std::string good = metaimage_header(v, SampleType::Int16, false, "short.raw");
+  const std::string good = metaimage_header(v, ScalarType::Int16, false, "short.raw");
   EXPECT_EQ(kind_of(mhd("short", good, raw.substr(0, raw.size() - 1))), ErrorKind::Truncated);
-  EXPECT_EQ(kind_of(mhd("long", metaimage_header(v, SampleType::Int16, false, "long.raw"), raw + "xx")), ErrorKind::Garbage);
-  std::string no_dims = metaimage_header(v, SampleType::Int16, false, "nodims.raw");
+  EXPECT_EQ(kind_of(mhd("long", metaimage_header(v, ScalarType::Int16, false, "long.raw"), raw + "xx")), ErrorKind::Garbage);
+  std::string no_dims = metaimage_header(v, ScalarType::Int16, false, "nodims.raw");
   no_dims.erase(no_dims.find("DimSize"), no_dims.find('\n', no_dims.find("DimSize")) - no_dims.find("DimSize") + 1);
   EXPECT_EQ(kind_of(mhd("nodims", no_dims, raw)), ErrorKind::Garbage);
-  std::string bad_type = metaimage_header(v, SampleType::Int16, false, "type.raw");
+  std::string bad_type = metaimage_header(v, ScalarType::Int16, false, "type.raw");
   bad_type.replace(bad_type.find("MET_SHORT"), 9, "MET_LONG_LONG");
   EXPECT_EQ(kind_of(mhd("type", bad_type, raw)), ErrorKind::UnsupportedFormat);
-  std::string zero = metaimage_header(v, SampleType::Int16, false, "zero.raw");
+  std::string zero = metaimage_header(v, ScalarType::Int16, false, "zero.raw");
   zero.replace(zero.find("DimSize = 4"), 11, "DimSize = 0");
   EXPECT_EQ(kind_of(mhd("zero", zero, raw)), ErrorKind::Garbage);
-  std::string bad_spacing = metaimage_header(v, SampleType::Int16, false, "sp.raw");
+  std::string bad_spacing = metaimage_header(v, ScalarType::Int16, false, "sp.raw");
   bad_spacing.replace(bad_spacing.find("ElementSpacing = 0.5"), 20, "ElementSpacing = -.5");
   EXPECT_EQ(kind_of(mhd("sp", bad_spacing, raw)), ErrorKind::Garbage);
   std::vector<double> nan_values = v.values;
   nan_values[5] = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(kind_of(mhd("nan", metaimage_header(v, SampleType::Float32, false, "nan.raw"),
-                        encode(nan_values, SampleType::Float32, false))),
+  EXPECT_EQ(kind_of(mhd("nan", metaimage_header(v, ScalarType::Float32, false, "nan.raw"),
+                        encode(nan_values, ScalarType::Float32, false))),
             ErrorKind::NonFinite);
-  EXPECT_EQ(kind_of(mhd("missing", metaimage_header(v, SampleType::Int16, false, "absent.raw"), raw)), ErrorKind::Unreadable);
+  EXPECT_EQ(kind_of(mhd("missing", metaimage_header(v, ScalarType::Int16, false, "absent.raw"), raw)), ErrorKind::Unreadable);
   EXPECT_EQ(kind_of(dir / "nothing.mhd"), ErrorKind::Unreadable);
 
   write_bytes(dir / "magic.nrrd", "NRRX0004\ntype: short\n");
@@ -238,7 +238,7 @@ TEST(VolumeReaders, BadFilesGiveNamedErrors) {
   EXPECT_EQ(kind_of(dir / "grid.vtk"), ErrorKind::UnsupportedFormat);
 
   const std::string le = "byte_order=\"LittleEndian\" header_type=\"UInt32\"";
-  const std::string r32 = encode(v.values, SampleType::Int32, false);
+  const std::string r32 = encode(v.values, ScalarType::Int32, false);
   write_bytes(dir / "cut.vti", vti(v, le, "Int32", "format=\"binary\"", base64(uint32_le(r32.size())) + base64(r32).substr(0, 40)));
   EXPECT_EQ(kind_of(dir / "cut.vti"), ErrorKind::Truncated);
   write_bytes(dir / "size.vti", vti(v, le, "Int32", "format=\"binary\"", base64(uint32_le(r32.size() - 4)) + base64(r32)));
