@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/terminal_progress.h"
 #include "core/error.h"
 
 namespace {
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
   }
   const std::string command = args.front();
   args.erase(args.begin());
+  const hexref::cli::TerminalProgress progress_line(args);  // stages' progress, on a terminal only
   try {
     if (command == "--version" || command == "version") {
       std::printf("hexref %s\n", HEXREF_VERSION);

@@ -5,6 +5,7 @@
 #include <map>
 #include <string>
 
+#include "core/progress.h"
 #include "invariants/face_coverage.h"
 #include "invariants/face_table.h"
 #include "invariants/mesh_invariants.h"
@@ -119,11 +120,16 @@ CheckMeshResult check_mesh(const HexMesh& mesh, const SurfaceExpectation* surfac
   result.domain = options.domain.value_or(result.bounds);
   result.strict = options.strict;
   auto& inv = result.invariants;
+  Progress progress("checking", 7);  // the invariants below, one unit each (4 without surfaces)
   inv.push_back(check_hex_vertices(mesh));
+  progress.advance();
   if (!inv.back().ok()) return result;  // ids out of range: nothing else can be evaluated safely
   inv.push_back(check_jacobians(mesh));
+  progress.advance();
   inv.push_back(check_duplicate_vertices(mesh));
+  progress.advance();
   inv.push_back(check_unreferenced_vertices(mesh));
+  progress.advance();
   inv.back().severity = Severity::Warning;  // many published meshes carry them; solvers ignore them
   const bool box_domain = result.box_domain = check_domain(mesh, options, result);
   if (!mesh.hanging.empty()) inv.push_back(check_hanging_nodes(mesh, 1e-9));
@@ -131,6 +137,7 @@ CheckMeshResult check_mesh(const HexMesh& mesh, const SurfaceExpectation* surfac
 
   const int objects = static_cast<int>(surfaces->objects.size());
   inv.push_back(check_regions(mesh, objects));
+  progress.advance();
   if (!inv.back().ok()) return result;
   const auto quads = interface_quads(mesh, !box_domain);
   result.tolerance = options.tolerance;
@@ -154,8 +161,10 @@ CheckMeshResult check_mesh(const HexMesh& mesh, const SurfaceExpectation* surfac
   std::vector<int> parent;
   for (int k = 0; k < objects; ++k) parent.push_back(index.parent_region(k + 1));
   inv.push_back(check_region_sides(mesh, index, result.tolerance));
+  progress.advance();
   std::vector<InterfaceTopology> topology;
   inv.push_back(check_interfaces(mesh, parent, surfaces->euler, topology, !box_domain));
+  progress.advance();
 
   // I-DIST: two-sided distance: the interfaces within the tolerance of the surfaces, the surfaces within the
   // surface tolerance (default twice it) of the interfaces.

@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "core/hex_mesh.h"
+#include "core/progress.h"
 #include "subdivide/boundary_cell.h"
 #include "subdivide/mc33_cases.h"
 
@@ -31,7 +32,8 @@ class Contourer {
   }
 
   SurfaceMesh run() {
-    for (int64_t k = -layers_; k < v_.dims[2] + layers_ - 1; ++k)
+    Progress progress("contouring", uint64_t(std::max<int64_t>(v_.dims[2] + 2 * layers_ - 1, 0)));
+    for (int64_t k = -layers_; k < v_.dims[2] + layers_ - 1; ++k, progress.advance())
       for (int64_t j = -layers_; j < v_.dims[1] + layers_ - 1; ++j)
         for (int64_t i = -layers_; i < v_.dims[0] + layers_ - 1; ++i) {
           if (method_ == ContourMethod::Mc33) cell(i, j, k);

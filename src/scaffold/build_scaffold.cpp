@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/progress.h"
 #include "quality/jacobian.h"
 #include "exact/ray_parity.h"
 #include "invariants/mesh_invariants.h"
@@ -211,7 +212,12 @@ VoronoiScaffold build_voronoi_scaffold(const std::vector<SurfaceObject>& objects
   say("samples " + std::to_string(stats.samples) + " (" + std::to_string(stats.samples_added) + " added), " +
       std::to_string(stats.delaunay_tets) + " Delaunay tetrahedra");
   int rounding_perturbations = 0;
+  // The loop ends at acceptance, not at a known count: the fraction is of the site limit (an upper bound).
+  Progress progress("voronoi scaffold sites (of the limit)", uint64_t(std::max(options.max_sites, 1)));
+  size_t sites_reported = 0;
   for (;;) {
+    progress.advance(out.sites.size() - std::min(sites_reported, out.sites.size()));
+    sites_reported = std::max(sites_reported, out.sites.size());
     ++stats.iterations;
     out.diagram = simple_diagram(out.sites, objects, box, options, stats);
     const CellContents contents = cell_contents(objects, out.diagram, out.sites);

@@ -8,6 +8,7 @@
 #include "core/cancel.h"
 #include "core/flat_map.h"
 #include "core/parallel.h"
+#include "core/progress.h"
 #include "exact/point_triangle_distance.h"
 #include "octree/triangle_octree.h"
 #include "quality/jacobian.h"
@@ -67,8 +68,10 @@ class Smoother {
     std::vector<double> quality;
     if (options_.min_quality > 0) quality = all_qualities(m_.vertices);
     double floor = 0;
+    Progress progress("smoothing", uint64_t(std::max(options_.steps, 0)));
     for (int step = 0; step < options_.steps; ++step) {
       check_cancelled();
+      progress.advance();
       old = m_.vertices;
       // Jacobi: new positions read `old` only, so they are written in place (no third array).
       parallel_for(size_t(0), n, [&](size_t v) { m_.vertices[v] = new_position(old, v); });

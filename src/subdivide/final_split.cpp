@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/flat_map.h"
+#include "core/progress.h"
 #include "quality/move_gate.h"
 #include "subdivide/boundary_cell.h"
 #include "subdivide/centre_search.h"
@@ -70,9 +71,11 @@ class MeshAssembler {
       decide_ambiguous_faces();
       if (!retry_thin_snaps(attempt)) break;
     }
+    Progress progress("final split", tree_.leaves().size());
     for (int32_t leaf : tree_.leaves()) {
       check_cancelled();
       split_leaf(tree_.cells()[leaf]);
+      progress.advance();
     }
     if (plain_case_cells_) stats_.cases["0"] += plain_case_cells_;
     release_split_maps();  // before the hanging-node search: only the lattice ids are read from here on

@@ -2,6 +2,7 @@
 #include "core/cancel.h"
 
 #include "core/parallel.h"
+#include "core/progress.h"
 
 #include <algorithm>
 
@@ -36,6 +37,7 @@ CornerField classify_leaf_corners(const CellTree& tree, const SurfaceIndex& surf
     if (tree.cells()[leaf].level == tree.leaf_level())
       for (int c = 0; c < 8; ++c) needs_distance[*field.index.find(tree.corner_key(tree.cells()[leaf], c))] = 1;
   const Lattice& lattice = tree.lattice();
+  Progress progress("classifying vertices", keys.size());
   parallel_for(IndexRange(0, keys.size(), 256), [&](const IndexRange& r) {
     check_cancelled();  // TBB cancels the other chunks and rethrows here
     for (size_t i = r.begin(); i != r.end(); ++i) {
@@ -46,6 +48,7 @@ CornerField classify_leaf_corners(const CellTree& tree, const SurfaceIndex& surf
       d.vclass = s != Sign::Positive ? VertexClass::Boundary : (d.region != 0 ? VertexClass::In : VertexClass::Out);
       if (needs_distance[i]) d.distance = surfaces.distance(p);
     }
+    progress.advance(r.size());
   });
   stats.vertices = static_cast<int64_t>(keys.size());
   for (const CornerData& d : field.data) {
