@@ -1,12 +1,21 @@
 #include "cli/args.h"
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 
+#include "cli/commands.h"
 #include "core/error.h"
 
 namespace hexref::cli {
+
+bool ends_with_png(const std::string& path) {
+  if (path.size() < 4) return false;
+  std::string ext = path.substr(path.size() - 4);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".png";
+}
 
 Args::Args(const std::vector<std::string>& argv, const std::vector<OptionSpec>& specs) {
   for (size_t i = 0; i < argv.size(); ++i) {

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/args.h"
+#include "report/quality_histogram.h"
 #include "cli/commands.h"
 #include "core/error.h"
 #include "input/domain.h"
@@ -22,6 +23,7 @@ const std::vector<OptionSpec> kCheckOptions = {
     {"--allow-cavities", false, "interior voids of a box domain (I-CAVITY) are a warning, not a failure"},
     {"--strict", false, "warnings (I-UNREF; I-CAVITY with --allow-cavities) are failures"},
     {"--json", false, "print the result as JSON"},
+    {"--histogram", true, "write a PNG histogram of the hexes' scaled Jacobian here"},
     {"--help", false, "this help"},
 };
 }  // namespace
@@ -39,6 +41,8 @@ int cmd_check(const std::vector<std::string>& argv) {
     return 0;
   }
   if (args.positional().size() != 1) throw Error(ErrorKind::BadOption, "hexref check takes one MESH");
+  if (args.has("--histogram") && !ends_with_png(*args.value("--histogram")))
+    throw Error(ErrorKind::UnsupportedFormat, "cannot write '" + *args.value("--histogram") + "': the picture is a .png");
   const HexMesh mesh = read_hex_mesh(args.positional()[0]);
   CheckMeshOptions options;
   options.tolerance = args.number("--tolerance", 0);
@@ -61,6 +65,8 @@ int cmd_check(const std::vector<std::string>& argv) {
     }
   }
   const CheckMeshResult result = check_mesh(mesh, with_surfaces ? &expectation : nullptr, options);
+  if (args.has("--histogram"))
+    write_quality_histogram_png(*args.value("--histogram"), bin_scaled_jacobians(scaled_jacobians(mesh)));
   if (args.has("--json")) {
     nlohmann::json j;
     j["mesh"] = {{"file", args.positional()[0]}, {"vertices", mesh.vertices.size()}, {"hexes", mesh.hexes.size()},

@@ -18,6 +18,8 @@
 #include "io/atomic_file.h"
 #include "io/hex_mesh_io.h"
 #include "report/cross_section.h"
+#include "quality/jacobian.h"
+#include "report/quality_histogram.h"
 #include "pipeline/resource_estimate.h"
 #include "report/json_values.h"
 
@@ -31,6 +33,7 @@ const std::vector<OptionSpec> kMeshOptions = with_level_set_options({
     {"-o", true, "output mesh: .vtu .vtk .msh .inp .mesh .hex .exo .e"},
     {"--report", true, "write the JSON report here"},
     {"--picture", true, "write a PNG cross-section (plane z = domain centre) here"},
+    {"--histogram", true, "write a PNG histogram of the hexes' scaled Jacobian here"},
     {"--tolerance", true, "tolerance in model units, rounded to a power of two of the longest side"},
     {"--levels", true, "number of subdivision levels (default 6; alternative to --tolerance)"},
     {"--tolerance-rounding", true, "linear (default) | log | floor"},
@@ -83,13 +86,6 @@ void check_writable(const std::string& path) {
   if (::access(folder.c_str(), W_OK | X_OK) != 0)
     throw Error(ErrorKind::WriteFailed, "cannot write '" + path + "': folder '" + folder.string() + "' is not writable", path);
   if (fs::is_directory(p, ec)) throw Error(ErrorKind::WriteFailed, "cannot write '" + path + "': it is a folder", path);
-}
-
-bool ends_with_png(const std::string& path) {
-  if (path.size() < 4) return false;
-  std::string ext = path.substr(path.size() - 4);
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".png";
 }
 
 // The domain the run will use, from the surfaces as read (before validation, which can take long on a big
@@ -232,10 +228,11 @@ int cmd_mesh(const std::vector<std::string>& argv) {
   else if (msh == "2.2") write_options.msh_version = 22;
   else throw Error(ErrorKind::BadOption, "--msh-version must be 4.1 or 2.2");
   require_writable_hex_format(out);  // refused before any work
-  if (args.has("--picture") && !ends_with_png(*args.value("--picture")))
-    throw Error(ErrorKind::UnsupportedFormat, "cannot write '" + *args.value("--picture") + "': the picture is a .png");
+  for (const char* option : {"--picture", "--histogram"})
+    if (args.has(option) && !ends_with_png(*args.value(option)))
+      throw Error(ErrorKind::UnsupportedFormat, "cannot write '" + *args.value(option) + "': the picture is a .png");
   std::vector<std::filesystem::path> outputs;
-  for (const char* option : {"-o", "--report", "--picture"}) {
+  for (const char* option : {"-o", "--report", "--picture", "--histogram"}) {
     if (!args.has(option)) continue;
     check_writable(*args.value(option));
     std::error_code ec;
@@ -347,6 +344,8 @@ int cmd_mesh(const std::vector<std::string>& argv) {
       const double z = 0.5 * (pin.domain.lo.z + pin.domain.hi.z) + 0.37 * result.tolerance.rounded / 2;
       write_cross_section_png(*args.value("--picture"), result.mesh, pin.domain, z, 900);
     }
+    if (args.has("--histogram"))
+      write_quality_histogram_png(*args.value("--histogram"), bin_scaled_jacobians(scaled_jacobians(result.mesh)));
   }
   outputs_together.commit();
   if (!result.raise_skipped.empty()) std::printf("hexref mesh: levels not raised: %s\n", result.raise_skipped.c_str());

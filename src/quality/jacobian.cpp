@@ -193,12 +193,17 @@ JacobianSummary summarize_jacobians(const HexMesh& mesh, const HexCertificates& 
 
 JacobianSummary summarize_jacobians(const HexMesh& mesh) { return summarize_jacobians(mesh, certify_hexes(mesh)); }
 
-ScaledJacobianStats scaled_jacobian_stats(const HexMesh& mesh) {
-  const size_t n = mesh.hexes.size();
-  std::vector<double> sj(n);
-  parallel_for(size_t(0), n, [&](size_t e) {
+std::vector<double> scaled_jacobians(const HexMesh& mesh) {
+  std::vector<double> sj(mesh.hexes.size());
+  parallel_for(size_t(0), sj.size(), [&](size_t e) {
     sj[e] = ids_valid(mesh, mesh.hexes[e]) ? scaled_jacobian(hex_points(mesh, e)) : -1;
   });
+  return sj;
+}
+
+ScaledJacobianStats scaled_jacobian_stats(const HexMesh& mesh) {
+  const size_t n = mesh.hexes.size();
+  const std::vector<double> sj = scaled_jacobians(mesh);
   ScaledJacobianStats s;
   double sum = 0;  // in index order, as summarize_jacobians
   for (double q : sj) s.min = std::min(s.min, q), sum += q;

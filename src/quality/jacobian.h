@@ -80,5 +80,7 @@ struct ScaledJacobianStats {
   double min = 1, mean = 0;
 };
 ScaledJacobianStats scaled_jacobian_stats(const HexMesh& mesh);
+// Every hex's scaled Jacobian, by index (-1 for a hex with a missing vertex), in parallel.
+std::vector<double> scaled_jacobians(const HexMesh& mesh);
 
 }  // namespace hexref
