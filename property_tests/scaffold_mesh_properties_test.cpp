@@ -3,7 +3,8 @@
 //    its domain (random inner vertices, block orientations and vertex ids) keeps every invariant of the full check;
 //  - random side-by-side scenes meshed on their own Voronoi scaffold, when it builds (the site bound is kept low so
 //    ctest stays fast; the refusal is then the named scaffold-failed) and its blocks pass I-SCAF-SJ after block
-//    shaping (as the CLI requires), keep every invariant of the full check. Scaffolds of more than kMaxMeshedBlocks
+//    shaping (as the CLI requires), keep every invariant of the full check; meshed through the library's entry point
+//    (pipeline/mesh_run.h), as `hexref mesh --scaffold voronoi` does. Scaffolds of more than kMaxMeshedBlocks
 //    blocks are built, shaped and checked but not meshed here: measured, a 58-block scaffold (shaped from 0.000 to
 //    0.208) meshed at block level 5, raised to 6 by an inverted cut piece: 15.4 M hexes in 188 s.
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 
 #include "../tests/subdivide/block_scaffold.h"
 #include "scaffold/block_quality.h"
+#include "pipeline/mesh_run.h"
 #include "scaffold/block_shaping.h"
 #include "scaffold/build_scaffold.h"
 #include "support/scene_gen.h"
@@ -74,27 +76,42 @@ RC_GTEST_PROP(ScaffoldMeshProperties, SideBySideScenesOnTheirVoronoiScaffoldKeep
     RC_TAG("built, too many blocks to shape here");
     return;
   }
-  const scaffold::MeshingBlocks blocks = scaffold::meshing_blocks(v.scaffold, domain);
-  RC_ASSERT(blocks.rounded_jacobians.ok());
-  RC_ASSERT(blocks.shaped_jacobians.ok());
-  if (!blocks.quality.ok()) {  // the CLI refuses it too (auto: the cuboid instead)
-    RC_TAG("blocks too flat (I-SCAF-SJ)");
-    return;
-  }
-  if (blocks.shaping.blocks_below_target_before > 0) RC_TAG("shaped");
-  if (blocks.blocks.hexes.size() > kMaxMeshedBlocks) {
+  if (v.scaffold.hexes.size() > kMaxMeshedBlocks) {
+    const scaffold::MeshingBlocks blocks = scaffold::meshing_blocks(v.scaffold, domain);
+    RC_ASSERT(blocks.rounded_jacobians.ok());
+    RC_ASSERT(blocks.shaped_jacobians.ok());
     RC_TAG("built and shaped, too many blocks to mesh here");
     return;
   }
-  const Meshed m = mesh_scene(scene, CheckLevel::Full, &domain, -1, -1, std::make_shared<HexScaffold>(blocks_of(blocks.blocks)));
+  // Meshed the way `hexref mesh --scaffold voronoi` does (pipeline/mesh_run.h): the scaffold built again (the same,
+  // deterministically), rounded, shaped, certified, then subdivided.
+  MeshSource source;
+  source.surfaces = files_of(scene);
+  MeshRunOptions o;
+  o.domain = domain;
+  o.scaffold = ScaffoldChoice::Voronoi;
+  o.mesh.levels = effective_levels(scene, domain.longest_side());
+  o.mesh.split = scene.split;
+  o.mesh.check = CheckLevel::Full;
+  MeshRunResult run;
+  try {
+    run = run_mesh(std::move(source), o);
+  } catch (const Error& e) {
+    // Only I-SCAF-SJ may refuse a scaffold that built (the CLI refuses it too; auto: the cuboid instead).
+    RC_ASSERT(e.kind() == ErrorKind::ScaffoldFailed);
+    RC_ASSERT(std::string(e.what()).find("I-SCAF-SJ") != std::string::npos);
+    RC_TAG("blocks too flat (I-SCAF-SJ)");
+    return;
+  }
+  if (run.report["scaffold"]["block_shaping"]["blocks_below_target_before"].get<int>() > 0) RC_TAG("shaped");
   RC_TAG("meshed");
-  RC_LOG() << "inverted pieces " << m.result.final_split.inverted_pieces << ", levels raised " << m.result.levels_raised
-           << " (" << m.result.raise_reason << "), smoothing min SJ before " << m.result.smoothing.min_scaled_jacobian_before
-           << ", blocks " << m.result.scaffold_blocks << ", block levels " << m.result.block_levels << ", inverted "
-           << m.result.inverted << "\n";
-  RC_ASSERT(m.result.scaffold_blocks == static_cast<int>(v.scaffold.hexes.size()));
-  RC_ASSERT(failed(m.result) == std::string());
-  RC_ASSERT(m.result.inverted == 0);
+  const MeshResult& r = run.mesh;
+  RC_LOG() << "inverted pieces " << r.final_split.inverted_pieces << ", levels raised " << r.levels_raised << " ("
+           << r.raise_reason << "), smoothing min SJ before " << r.smoothing.min_scaled_jacobian_before << ", blocks "
+           << r.scaffold_blocks << ", block levels " << r.block_levels << ", inverted " << r.inverted << "\n";
+  RC_ASSERT(r.scaffold_blocks == static_cast<int>(v.scaffold.hexes.size()));
+  RC_ASSERT(failed(r) == std::string());
+  RC_ASSERT(r.inverted == 0);
 }
 
 }  // namespace

@@ -21,8 +21,13 @@ target_link_libraries(hexref_lib PUBLIC hexref_cgal ${GMPXX_LIBRARY} ${GMP_LIBRA
                       PNG::PNG ZLIB::ZLIB ${TETGEN_LIBRARY})
 target_compile_options(hexref_lib PRIVATE ${HEXREF_WARNINGS})
 
+# The CLI's commands as a library (tests/cli tests its option parsers directly), and main.
 file(GLOB HEXREF_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-add_executable(hexref ${HEXREF_CLI_SOURCES})
-target_link_libraries(hexref PRIVATE hexref_lib)
+list(FILTER HEXREF_CLI_SOURCES EXCLUDE REGEX "/main\\.cpp$")
+add_library(hexref_cli STATIC ${HEXREF_CLI_SOURCES})
+target_link_libraries(hexref_cli PUBLIC hexref_lib)
+target_compile_options(hexref_cli PRIVATE ${HEXREF_WARNINGS})
+add_executable(hexref ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
+target_link_libraries(hexref PRIVATE hexref_cli)
 set_target_properties(hexref PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_compile_options(hexref PRIVATE ${HEXREF_WARNINGS})

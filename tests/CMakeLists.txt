@@ -12,6 +12,9 @@ foreach(dir ${HEXREF_TEST_DIRS})
       target_compile_definitions(test_${name} PRIVATE HEXREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                  HEXREF_BINARY="$<TARGET_FILE:hexref>" HEXREF_BUILD_DIR="${CMAKE_BINARY_DIR}"
                                  HEXREF_CTEST="${CMAKE_CTEST_COMMAND}")
+      if(name STREQUAL "cli")
+        target_link_libraries(test_${name} PRIVATE hexref_cli)  # option_values_test.cpp tests the CLI's parsers
+      endif()
       if(name STREQUAL "octree")
         target_link_libraries(test_${name} PRIVATE CGAL::CGAL)  # octree_cgal_test.cpp cross-checks against CGAL
       endif()

@@ -4,7 +4,9 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/option_values.h"
 #include "core/error.h"
+#include "input/read_surfaces.h"
 #include "input/domain.h"
 #include "invariants/check_mesh.h"
 #include "io/hex_mesh_io.h"
@@ -46,7 +48,7 @@ int cmd_check(const std::vector<std::string>& argv) {
   options.surface_tolerance = args.number("--surface-tolerance", 0);
   if (args.has("--surface-tolerance") && !(options.surface_tolerance > 0))
     throw Error(ErrorKind::BadOption, "--surface-tolerance must be positive");
-  if (args.has("--domain")) options.domain = parse_domain(*args.value("--domain"));
+  options.domain = domain_option(args);
   options.allow_cavities = args.has("--allow-cavities");
   options.strict = args.has("--strict");
   SurfaceExpectation expectation;

@@ -9,6 +9,7 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "core/error.h"
+#include "input/read_surfaces.h"
 #include "io/hex_mesh_io.h"
 #include "report/json_values.h"
 #include "tet2hex/mesh_summary.h"

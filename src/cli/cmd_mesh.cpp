@@ -9,23 +9,20 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/levelset_cli.h"
-#include "cli/mesh_scaffold.h"
-#include "core/error.h"
-#include "scaffold/build_scaffold.h"
-#include "input/domain.h"
+#include "cli/option_values.h"
 #include "core/cancel.h"
+#include "core/error.h"
 #include "core/parallel.h"
+#include "input/read_surfaces.h"
 #include "io/atomic_file.h"
 #include "io/hex_mesh_io.h"
+#include "pipeline/mesh_run.h"
 #include "report/cross_section.h"
-#include "pipeline/resource_estimate.h"
-#include "report/json_values.h"
+#include "scaffold/scaffold_output.h"
 
 namespace hexref::cli {
 
 namespace {
-
-constexpr int kAutoMaxSites = 48;  // --scaffold auto's bound on the Voronoi site loop (S19)
 
 const std::vector<OptionSpec> kMeshOptions = with_level_set_options({
     {"-o", true, "output mesh: .vtu .vtk .msh .inp .mesh .hex"},
@@ -92,40 +89,7 @@ bool ends_with_png(const std::string& path) {
   return ext == ".png";
 }
 
-// The domain the run will use, from the surfaces as read (before validation, which can take long on a big
-// input): the resource guard answers within a second. Same rule as below (margin, cube), on all vertices.
-Box3 estimated_domain(const Args& args, const std::vector<std::pair<std::string, SurfaceMesh>>& read) {
-  if (args.has("--domain")) return parse_domain(*args.value("--domain"));
-  Box3 b{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}};
-  for (const auto& [file, s] : read)
-    for (const Vec3& v : s.vertices)
-      for (int a = 0; a < 3; ++a) {
-        b.lo[a] = std::fmin(b.lo[a], v[a]);
-        b.hi[a] = std::fmax(b.hi[a], v[a]);
-      }
-  if (!(b.lo.x <= b.hi.x)) return {{0, 0, 0}, {1, 1, 1}};
-  const double grow = args.number("--margin", 0.1) * b.longest_side();
-  for (int a = 0; a < 3; ++a) {
-    b.lo[a] -= grow;
-    b.hi[a] += grow;
-  }
-  return cube_around(b);
-}
-
-// The resource guard (pipeline/resource_estimate.h), before validation and before any level-dependent allocation.
-ResourceEstimate guard_resources(const Args& args, const MeshOptions& o,
-                                 const std::vector<std::pair<std::string, SurfaceMesh>>& read, uint64_t limit) {
-  const Box3 domain = estimated_domain(args, read);
-  const int levels = o.tolerance > 0 ? round_tolerance(o.tolerance, domain.longest_side(), o.rounding, Lattice::kMaxLevels).levels
-                                     : o.levels;
-  std::vector<const SurfaceMesh*> surfaces;
-  for (const auto& r : read) surfaces.push_back(&r.second);
-  const ResourceEstimate e = estimate_resources(surfaces, domain, levels, o.split);
-  check_memory_estimate(e, limit);
-  return e;
-}
-
-MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
+MeshOptions mesh_options(const Args& args) {
   MeshOptions o;
   if (args.has("--tolerance") && args.has("--levels"))
     throw Error(ErrorKind::BadOption, "give --tolerance or --levels, not both");
@@ -191,13 +155,6 @@ MeshOptions mesh_options(const Args& args, nlohmann::json& parameters) {
     if (!(o.boundary_merge.max_angle_degrees >= 0 && o.boundary_merge.max_angle_degrees < 90))
       throw Error(ErrorKind::BadOption, "--merge-angle must be in [0, 90) degrees");
   }
-  parameters = {{"split", split}, {"transitions", transitions}, {"check", check}, {"scaffold", "cuboid"}, {"smooth", o.smooth.steps},
-                {"smooth_quality", o.smooth.min_quality},
-                {"optimise", o.optimise.sweeps}, {"optimise_target", o.optimise.target}, {"distance_fit", o.distance_fit.passes}, {"crease_fit", o.crease_fit.rounds}, {"features", o.features.enabled}, {"feature_capture", o.features.capture},
-                {"feature_cos", o.features.cos_sharp}, {"corner_cos", o.features.cos_corner},
-                {"cut_clamp", o.final_split.cut_clamp}, {"snap_factor", o.snap_factor},
-                {"split_tunnels", o.split_tunnels}, {"merge_interior", o.final_split.merge_interior}, {"merge_angle", o.boundary_merge.max_angle_degrees}, {"extra_levels", o.extra_levels}, {"topology_raise", o.topology_raise}, {"thin_part_repair", o.thin_part_repair},
-                {"tolerance_rounding", args.value("--tolerance-rounding").value_or("linear")}};
   return o;
 }
 
@@ -214,6 +171,44 @@ void print_thin_parts(const ThinPartsResult& t) {
   for (const ThinSpot& s : t.spots)
     std::printf("  object %d: %s %.4g wide at (%.6g, %.6g, %.6g), %lld edges there\n", s.object + 1,
                 s.wall ? "wall" : "gap", s.width, s.at.x, s.at.y, s.at.z, (long long)s.edges);
+}
+
+ScaffoldChoice scaffold_choice(const std::string& text) {
+  if (text == "auto") return ScaffoldChoice::Auto;
+  if (text == "cuboid") return ScaffoldChoice::Cuboid;
+  if (text == "voronoi") return ScaffoldChoice::Voronoi;
+  throw Error(ErrorKind::BadOption, "--scaffold must be auto, cuboid or voronoi, not '" + text + "'");
+}
+
+void write_report(const std::string& path, const nlohmann::json& report) {
+  write_file_atomically(path, [&](std::FILE* f) { std::fputs((report.dump(2) + "\n").c_str(), f); });
+}
+
+void print_failed_invariants(const std::vector<InvariantReport>& invariants) {
+  for (const auto& r : invariants) {
+    if (r.ok()) continue;
+    std::printf("invariant %s FAILED (%lld of %lld): %s\n", r.id.c_str(), (long long)r.violations, (long long)r.checked,
+                r.description.c_str());
+    for (const auto& e : r.examples) std::printf("  %s\n", e.detail.c_str());
+  }
+}
+
+// --stop-after scaffold: the scaffold (.vtu, cell-data `cell` and `object`) and its report instead of a mesh.
+int write_scaffold_only(const Args& args, const MeshRunResult& run) {
+  const ScaffoldOnly& s = *run.scaffold_only;
+  CommitGroup outputs_together;  // every output appears at the end, or none (io/atomic_file.h)
+  if (args.has("--report")) write_report(*args.value("--report"), run.report);
+  if (s.ok || args.has("--keep-invalid")) scaffold::write_scaffold_vtu(*args.value("-o"), s.blocks, s.cell, s.object);
+  outputs_together.commit();
+  std::printf("hexref mesh: %s scaffold: %zu sites, %zu cells, %zu hexes, %zu points\n", run.scaffold.c_str(), s.sites,
+              s.cells, s.hexes, s.points);
+  print_failed_invariants(s.invariants);
+  if (!s.ok) {
+    std::printf("%s\n", args.has("--keep-invalid") ? "scaffold written although invariants failed (--keep-invalid)"
+                                                     : "no scaffold written: invariants failed (see above; --keep-invalid writes it)");
+    return 1;
+  }
+  return 0;
 }
 
 }  // namespace
@@ -246,107 +241,61 @@ int cmd_mesh(const std::vector<std::string>& argv) {
       if (p == q) throw Error(ErrorKind::BadOption, std::string(option) + ": '" + *args.value(option) + "' is already an output of this run");
     outputs.push_back(p);
   }
-  nlohmann::json parameters;
-  MeshOptions options = mesh_options(args, parameters);
-  const uint64_t max_memory =
+  MeshRunOptions options;
+  options.mesh = mesh_options(args);
+  options.mesh.max_memory =
       args.has("--max-memory") ? parse_bytes(*args.value("--max-memory"), "--max-memory") : default_memory_limit();
-  options.max_memory = max_memory;
-  parameters["max_memory"] = max_memory;
   if (args.has("--time-limit")) {
     const double seconds = args.number("--time-limit", 0);
     if (!(seconds > 0 && seconds <= 1e7)) throw Error(ErrorKind::BadOption, "--time-limit must be in (0, 1e7] seconds");
-    parameters["time_limit"] = seconds;
-    arm_time_limit(seconds);
+    options.time_limit = seconds;
+    arm_time_limit(seconds);  // here, so that reading the input counts too
   }
   install_stop_signal_handlers();  // from here on SIGINT/SIGTERM stop the run cleanly (core/cancel.h)
-  const std::string scaffold_option = args.value("--scaffold").value_or("auto");
-  if (scaffold_option != "cuboid" && scaffold_option != "voronoi" && scaffold_option != "auto")
-    throw Error(ErrorKind::BadOption, "--scaffold must be auto, cuboid or voronoi, not '" + scaffold_option + "'");
-  std::string scaffold = scaffold_option == "auto" ? "cuboid" : scaffold_option;  // auto: decided on the input below
-  const bool stop_after_scaffold = args.has("--stop-after");
-  if (stop_after_scaffold && *args.value("--stop-after") != "scaffold")
+  options.scaffold = scaffold_choice(args.value("--scaffold").value_or("auto"));
+  options.stop_after_scaffold = args.has("--stop-after");
+  if (options.stop_after_scaffold && *args.value("--stop-after") != "scaffold")
     throw Error(ErrorKind::BadOption, "--stop-after must be scaffold, not '" + *args.value("--stop-after") + "'");
-  if (stop_after_scaffold && hex_mesh_format(out) != "vtu")
+  if (options.stop_after_scaffold && hex_mesh_format(out) != "vtu")
     throw Error(ErrorKind::UnsupportedFormat, "--stop-after scaffold writes .vtu only, not '" + out + "'");
-  std::unique_ptr<ThreadLimit> threads;
+  std::unique_ptr<ThreadLimit> threads;  // for reading too (the contouring of a level set is parallel)
   if (args.has("--threads")) {
-    const int n = args.integer("--threads", 1);
-    if (n < 1) throw Error(ErrorKind::BadOption, "--threads must be at least 1");
-    threads = std::make_unique<ThreadLimit>(n);
-    parameters["threads"] = n;
+    options.threads = args.integer("--threads", 1);
+    if (options.threads < 1) throw Error(ErrorKind::BadOption, "--threads must be at least 1");
+    threads = std::make_unique<ThreadLimit>(options.threads);
   }
 
-  std::vector<std::string> notes;
-  LevelSetLoad level_set;  // spec/levelset.md: --volume / --level-set instead of surface files
-  ResourceEstimate estimate;
-  if (level_set_requested(args)) {
-    level_set = load_level_set(args);
-    std::vector<std::pair<std::string, SurfaceMesh>> surfaces;
-    for (const SurfaceObject& o : level_set.input.objects) surfaces.push_back({o.file, o.mesh});
-    estimate = guard_resources(args, options, surfaces, max_memory);
+  MeshSource source;
+  if (level_set_requested(args)) {  // spec/levelset.md: --volume / --level-set instead of surface files
+    LevelSetLoad level_set = load_level_set(args);
+    source.objects = std::move(level_set.input);
+    source.notes = std::move(level_set.notes);
+    source.level_set = std::move(level_set.report);
   }
-  notes.insert(notes.end(), level_set.notes.begin(), level_set.notes.end());
   if (args.has("--domain") && args.has("--margin"))
     throw Error(ErrorKind::BadOption, "give --domain or --margin, not both");
-  if (!level_set_requested(args)) {
-    auto read = read_surfaces(args.positional(), notes);
-    estimate = guard_resources(args, options, read, max_memory);
-    level_set.input = prepare_objects(std::move(read));
-  }
-  const LoadedInput& input = level_set.input;
-  PipelineInput pin = make_pipeline_input(
-      input, args.has("--domain") ? parse_domain(*args.value("--domain"))
-                                  : cube_around(domain_from_margin(input.objects, args.number("--margin", 0.1))));
-  check_inside_domain(input.objects, pin.domain);
-  // auto: the Voronoi scaffold when the box holds two or more side-by-side objects (the paper's case for it).
-  const bool nested = std::any_of(pin.nesting_depth.begin(), pin.nesting_depth.end(), [](int d) { return d > 0; });
-  if (scaffold_option == "auto" && pin.objects.size() >= 2 && !nested) scaffold = "voronoi";
-  parameters["scaffold"] = scaffold;
-  if (stop_after_scaffold) return mesh_stop_after_scaffold(args, input, notes, pin, scaffold == "voronoi", parameters);
-  nlohmann::json scaffold_section;
-  if (scaffold == "voronoi") {
-    const bool show_scaffold = !args.has("--quiet") && ::isatty(2);
-    if (show_scaffold) std::fprintf(stderr, "hexref: voronoi scaffold...\n");
-    std::function<void(const std::string&)> scaffold_progress;
-    if (show_scaffold) scaffold_progress = [](const std::string& line) { std::fprintf(stderr, "hexref: %s\n", line.c_str()); };
-    try {
-      // auto bounds the site loop lower: the cuboid is waiting, and a scaffold of many sites makes a mesh far larger
-      // than the cuboid's at the same levels (the shared real models need 42-217 sites; spec/scaffold.md).
-      pin.scaffold = voronoi_blocks(pin, scaffold_section,
-                                    scaffold_option == "auto" ? kAutoMaxSites : scaffold::ScaffoldOptions{}.max_sites,
-                                    scaffold_progress);
-    } catch (const Error& e) {
-      // Asked for by name: the error stands. Chosen by auto: the cuboid start, said on the terminal and in the report.
-      if (scaffold_option == "voronoi" || e.kind() != ErrorKind::ScaffoldFailed) throw;
-      parameters["scaffold"] = "cuboid";
-      parameters["scaffold_fallback"] = e.what();
-      scaffold_section = nullptr;
-      std::printf("hexref mesh: the Voronoi scaffold failed (%s); meshed on the cuboid scaffold\n", e.what());
-    }
-  }
+  if (!level_set_requested(args)) source.surfaces = read_surfaces(args.positional(), source.notes);
+  options.domain = domain_option(args);
+  options.margin = args.number("--margin", 0.1);
 
   const bool show = !args.has("--quiet") && ::isatty(2);
-  const MeshResult result = run_mesh_pipeline(pin, options, [&](const std::string& stage) {
-    if (show) std::fprintf(stderr, "hexref: %s...\n", stage.c_str());
+  const MeshRunResult run = run_mesh(std::move(source), options, [&](const std::string& stage, double fraction) {
+    if (!show) return;
+    if (std::isnan(fraction)) std::fprintf(stderr, "hexref: %s\n", stage.c_str());
+    else if (fraction == 0) std::fprintf(stderr, "hexref: %s...\n", stage.c_str());
   });
-  nlohmann::json report = mesh_report_json(input, notes, result, parameters);
-  if (!level_set.report.is_null()) report["level_set"] = level_set.report;
-  if (!scaffold_section.is_null()) report["scaffold"] = scaffold_section;
-  report["resources"] = {{"estimated_boundary_leaves", estimate.boundary_leaves}, {"estimated_leaves", estimate.leaves}, {"estimated_hexes", estimate.hexes},
-                         {"estimated_bytes", estimate.bytes}, {"estimated_levels", estimate.levels},
-                         {"max_memory", max_memory},
-                         // from the cell tree actually built: what a scaffold run is checked against
-                         {"tree_estimated_hexes", result.tree_estimate.hexes},
-                         {"tree_estimated_bytes", result.tree_estimate.bytes}};
+  if (run.scaffold_only) return write_scaffold_only(args, run);
+  if (!run.scaffold_fallback.empty())
+    std::printf("hexref mesh: the Voronoi scaffold failed (%s); meshed on the cuboid scaffold\n", run.scaffold_fallback.c_str());
+  const MeshResult& result = run.mesh;
   CommitGroup outputs_together;  // every output appears at the end, or none (io/atomic_file.h)
-  if (args.has("--report"))
-    write_file_atomically(*args.value("--report"), [&](std::FILE* f) { std::fputs((report.dump(2) + "\n").c_str(), f); });
+  if (args.has("--report")) write_report(*args.value("--report"), run.report);
   const bool ok = result.ok();
   if (ok || args.has("--keep-invalid")) {
     write_hex_mesh(out, result.mesh, write_options);
     if (args.has("--picture")) {
-      const double z = 0.5 * (pin.domain.lo.z + pin.domain.hi.z) + 0.37 * result.tolerance.rounded / 2;
-      write_cross_section_png(*args.value("--picture"), result.mesh, pin.domain, z, 900);
+      const double z = 0.5 * (run.domain.lo.z + run.domain.hi.z) + 0.37 * result.tolerance.rounded / 2;
+      write_cross_section_png(*args.value("--picture"), result.mesh, run.domain, z, 900);
     }
   }
   outputs_together.commit();
@@ -362,12 +311,7 @@ int cmd_mesh(const std::vector<std::string>& argv) {
     std::printf("hexref mesh: %s cannot carry the constraints of its %zu hanging nodes; they are in %s, which solvers do not "
                 "read (.inp writes them as *EQUATION; --split uniform and --transitions templates have none)\n",
                 out.c_str(), result.mesh.hanging.size(), hanging_sidecar_path(out).c_str());
-  for (const auto& r : result.invariants) {
-    if (r.ok()) continue;
-    std::printf("invariant %s FAILED (%lld of %lld): %s\n", r.id.c_str(), (long long)r.violations, (long long)r.checked,
-                r.description.c_str());
-    for (const auto& e : r.examples) std::printf("  %s\n", e.detail.c_str());
-  }
+  print_failed_invariants(result.invariants);
   print_thin_parts(result.thin_parts);
   if (!ok) {
     std::printf("%s\n", args.has("--keep-invalid") ? "mesh written although invariants failed (--keep-invalid)"

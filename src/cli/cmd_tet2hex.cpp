@@ -5,7 +5,9 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/option_values.h"
 #include "core/error.h"
+#include "input/read_surfaces.h"
 #include "input/domain.h"
 #include "input/validate.h"
 #include "io/hex_mesh_io.h"
@@ -55,8 +57,7 @@ int cmd_tet2hex(const std::vector<std::string>& argv) {
   const LoadedInput input = load_surfaces(args.positional(), notes);
   std::vector<int> nesting;
   for (const auto& info : input.info) nesting.push_back(info.orientation.nesting_depth);
-  const Box3 domain = args.has("--domain") ? parse_domain(*args.value("--domain"))
-                                           : cube_around(domain_from_margin(input.objects, args.number("--margin", 0.1)));
+  const Box3 domain = choose_domain(input.objects, domain_option(args), args.number("--margin", 0.1));
   check_inside_domain(input.objects, domain);
   if (args.has("--max-volume")) {
     options.max_volume = args.number("--max-volume", 0);

@@ -2,7 +2,7 @@
 // Arithmetic: doubles; the grown box is nudged outward (nextafter) where rounding would otherwise leave it
 // touching the input, so that the strict containment checked by check_inside_domain holds.
 #pragma once
-#include <string>
+#include <optional>
 #include <vector>
 
 #include "core/surface.h"
@@ -15,13 +15,16 @@ namespace hexref {
 // domain. (The default margin is the CLI's business.) Throws BadOption unless margin is finite and > 0,
 // EmptyInput when there is no vertex.
 Box3 domain_from_margin(const std::vector<SurfaceObject>& objects, double margin);
-
-// Parses "x0,y0,z0,x1,y1,z1" (spaces around numbers allowed). Throws BadOption on bad syntax, non-finite
-// values, or unless x0 < x1, y0 < y1 and z0 < z1.
-Box3 parse_domain(const std::string& text);
+Box3 domain_from_margin(const std::vector<const SurfaceMesh*>& surfaces, double margin);
 
 // The cube of side b.longest_side() centred on b (S5 `cubify`); each side is widened where rounding of
 // mid +- side/2 would otherwise cut into b, so b stays inside. Shared by `hexref mesh` and `hexref tet2hex`.
 Box3 cube_around(const Box3& b);
+
+// The domain of a run (S5): `given` when there is one, else cube_around(domain_from_margin(..., margin)). The one
+// rule for `hexref mesh` (its resource guard on the surfaces as read, its run on the validated objects) and
+// `hexref tet2hex`.
+Box3 choose_domain(const std::vector<const SurfaceMesh*>& surfaces, const std::optional<Box3>& given, double margin);
+Box3 choose_domain(const std::vector<SurfaceObject>& objects, const std::optional<Box3>& given, double margin);
 
 }  // namespace hexref

@@ -205,6 +205,11 @@ PipelineInput make_pipeline_input(const LoadedInput& input, const Box3& domain) 
   return p;
 }
 
+RoundedTolerance requested_tolerance(const MeshOptions& options, double longest_side) {
+  return options.tolerance > 0 ? round_tolerance(options.tolerance, longest_side, options.rounding, Lattice::kMaxLevels)
+                               : tolerance_from_levels(options.levels, longest_side);
+}
+
 MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& options, const ProgressCallback& progress) {
   MeshResult result;
   Stopwatch clock(result.timings);
@@ -214,9 +219,7 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
   };
   result.domain = input.domain;
   const double longest = input.domain.longest_side();
-  result.tolerance = options.tolerance > 0
-                         ? round_tolerance(options.tolerance, longest, options.rounding, Lattice::kMaxLevels)
-                         : tolerance_from_levels(options.levels, longest);
+  result.tolerance = requested_tolerance(options, longest);
   const int levels = result.tolerance.levels;
   if (levels + options.extra_levels > Lattice::kMaxLevels)
     throw Error(ErrorKind::BadOption, "levels plus extra levels exceed " + std::to_string(Lattice::kMaxLevels));

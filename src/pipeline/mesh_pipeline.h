@@ -137,6 +137,10 @@ struct MeshResult {
   }
 };
 
+// The tolerance a run starts from (S27): options.tolerance rounded in options.rounding, else options.levels, on a domain
+// whose longest side is `longest_side`. The one place that turns the user's choice into levels.
+RoundedTolerance requested_tolerance(const MeshOptions& options, double longest_side);
+
 // The pipeline's input from validated, oriented objects (input/load_input.h) and a domain box.
 PipelineInput make_pipeline_input(const LoadedInput& input, const Box3& domain);
 

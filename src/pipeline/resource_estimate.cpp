@@ -131,25 +131,4 @@ void check_memory_estimate(const ResourceEstimate& e, uint64_t limit) {
                   " (--max-memory); use fewer --levels or a larger --tolerance, or raise --max-memory");
 }
 
-uint64_t parse_bytes(const std::string& text, const std::string& option) {
-  size_t used = 0;
-  double value = 0;
-  try {
-    value = std::stod(text, &used);
-  } catch (...) {
-    used = 0;
-  }
-  std::string unit = text.substr(used);
-  for (char& c : unit) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  double scale = 0;
-  if (unit.empty() || unit == "B") scale = 1;
-  else if (unit == "K" || unit == "KB" || unit == "KIB") scale = 1024.0;
-  else if (unit == "M" || unit == "MB" || unit == "MIB") scale = 1024.0 * 1024;
-  else if (unit == "G" || unit == "GB" || unit == "GIB") scale = 1024.0 * 1024 * 1024;
-  else if (unit == "T" || unit == "TB" || unit == "TIB") scale = 1024.0 * 1024 * 1024 * 1024;
-  if (used == 0 || scale == 0 || !(value > 0) || !std::isfinite(value * scale) || value * scale > 1.8e19)
-    throw Error(ErrorKind::BadOption, option + " must be a size such as 4G, 512M or 1000000 (bytes), not '" + text + "'");
-  return static_cast<uint64_t>(value * scale);
-}
-
 }  // namespace hexref

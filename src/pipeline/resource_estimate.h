@@ -53,7 +53,5 @@ void check_memory_estimate(const ResourceEstimate& estimate, uint64_t limit);
 
 // "1.5 GiB", "730 MiB": for messages.
 std::string format_bytes(double bytes);
-// Parses "4G", "512M", "2.5GiB", "1000000" (bytes); BadOption otherwise.
-uint64_t parse_bytes(const std::string& text, const std::string& option);
 
 }  // namespace hexref

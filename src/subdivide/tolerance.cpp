@@ -42,11 +42,13 @@ RoundedTolerance tolerance_from_levels(int levels, double longest_side) {
   return r;
 }
 
-ToleranceRounding parse_rounding(const std::string& text) {
-  if (text == "linear") return ToleranceRounding::Linear;
-  if (text == "log") return ToleranceRounding::Log;
-  if (text == "floor") return ToleranceRounding::Floor;
-  throw Error(ErrorKind::BadOption, "--tolerance-rounding must be linear, log or floor, not '" + text + "'");
+const char* rounding_name(ToleranceRounding mode) {
+  switch (mode) {
+    case ToleranceRounding::Linear: return "linear";
+    case ToleranceRounding::Log: return "log";
+    case ToleranceRounding::Floor: return "floor";
+  }
+  return "linear";
 }
 
 }  // namespace hexref

@@ -3,7 +3,6 @@
 //
 // Arithmetic: doubles; powers of two and their comparisons are exact.
 #pragma once
-#include <string>
 
 namespace hexref {
 
@@ -21,6 +20,6 @@ struct RoundedTolerance {
 // Floor: the largest power not above t. levels = -e, clamped to [1, max_levels].
 RoundedTolerance round_tolerance(double tolerance, double longest_side, ToleranceRounding mode, int max_levels);
 RoundedTolerance tolerance_from_levels(int levels, double longest_side);
-ToleranceRounding parse_rounding(const std::string& text);  // "linear" | "log" | "floor", BadOption otherwise
+const char* rounding_name(ToleranceRounding mode);  // "linear" | "log" | "floor"
 
 }  // namespace hexref

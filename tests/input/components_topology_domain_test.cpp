@@ -86,7 +86,8 @@ TEST(Domain, MarginIsRelativeToTheLongestSide) {
   EXPECT_EQ(d.hi, (Vec3{5, 3, 1}));
   EXPECT_THROW(domain_from_margin({flat}, 0), Error);
   EXPECT_THROW(domain_from_margin({flat}, NAN), Error);
-  EXPECT_THROW(domain_from_margin({}, 0.1), Error);
+  EXPECT_THROW(domain_from_margin(std::vector<SurfaceObject>{}, 0.1), Error);
+  EXPECT_THROW(domain_from_margin(std::vector<const SurfaceMesh*>{}, 0.1), Error);
 }
 
 TEST(Domain, GrownBoxStrictlyContainsEvenWhenTheMarginRoundsAway) {
@@ -94,21 +95,6 @@ TEST(Domain, GrownBoxStrictlyContainsEvenWhenTheMarginRoundsAway) {
   far.mesh = {{{1e20, 0, 0}, {1e20, 1, 0}, {1e20, 0, 1}}, {{0, 1, 2}}};
   const Box3 d = domain_from_margin({far}, 1e-3);
   EXPECT_NO_THROW(check_inside_domain({far}, d));
-}
-
-TEST(Domain, Parse) {
-  const Box3 b = parse_domain("-1, 0,0.5,1,2 ,3");
-  EXPECT_EQ(b.lo, (Vec3{-1, 0, 0.5}));
-  EXPECT_EQ(b.hi, (Vec3{1, 2, 3}));
-  for (const char* bad : {"", "1,2,3", "0,0,0,1,1,1,1", "0,0,0,1,1,x", "0,0,0,1,1,", "0,0,0,inf,1,1",
-                          "0,0,nan,1,1,1", "1,0,0,1,1,1", "0,0,2,1,1,1", "0,0,0,1e999,1,1", "0;0;0;1;1;1"}) {
-    try {
-      parse_domain(bad);
-      ADD_FAILURE() << "accepted '" << bad << "'";
-    } catch (const Error& e) {
-      EXPECT_EQ(e.kind(), ErrorKind::BadOption) << bad;
-    }
-  }
 }
 
 TEST(LoadInput, PreparesOrientsAndReports) {

@@ -14,8 +14,7 @@
 #include "input/load_input.h"
 #include "io/surface_writers.h"
 #include "pipeline/mesh_pipeline.h"
-#include "scaffold/block_shaping.h"
-#include "scaffold/build_scaffold.h"
+#include "pipeline/mesh_run.h"
 #include "pipeline_support.h"
 
 namespace hexref {
@@ -119,22 +118,27 @@ TEST(ScaffoldMesh, SameResultForOneAndTwoThreads) {
 }
 
 // Degenerate position (issue 5): grid-aligned cubes, whose samples are co-spherical in many ways and whose box is
-// symmetric about them, meshed on their Voronoi scaffold: every invariant of the full check, sharp cube volumes.
+// symmetric about them, meshed on their Voronoi scaffold (through the library's entry point, pipeline/mesh_run.h):
+// every invariant of the full check, sharp cube volumes.
 TEST(ScaffoldMesh, GridAlignedCubesMeshOnTheirVoronoiScaffold) {
-  const LoadedInput loaded = prepare_objects({{"left", examples::box({-1, -0.5, -0.5}, {-0.25, 0.5, 0.5}, 2)},
-                                              {"right", examples::box({0.25, -0.5, -0.5}, {1, 0.5, 0.5}, 2)}});
-  PipelineInput in = make_pipeline_input(loaded, Box3{{-2, -2, -2}, {2, 2, 2}});
-  const scaffold::VoronoiScaffold v = scaffold::build_voronoi_scaffold(in.objects, in.domain);
-  ASSERT_TRUE(v.ok());
-  EXPECT_GT(v.stats.cospherical_facets, 0);
-  const scaffold::MeshingBlocks blocks = scaffold::meshing_blocks(v.scaffold, in.domain);
-  ASSERT_TRUE(blocks.ok());
-  in.scaffold = std::make_shared<HexScaffold>(blocks_of(blocks.blocks));
-  MeshOptions o;
-  o.levels = 5;
-  o.check = CheckLevel::Full;
-  const MeshResult r = run_mesh_pipeline(in, o, {});
-  EXPECT_EQ(r.scaffold_blocks, static_cast<int>(blocks.blocks.hexes.size()));
+  MeshSource source;
+  source.surfaces = {{"left", examples::box({-1, -0.5, -0.5}, {-0.25, 0.5, 0.5}, 2)},
+                     {"right", examples::box({0.25, -0.5, -0.5}, {1, 0.5, 0.5}, 2)}};
+  MeshRunOptions o;
+  o.domain = Box3{{-2, -2, -2}, {2, 2, 2}};
+  o.scaffold = ScaffoldChoice::Voronoi;
+  o.mesh.levels = 5;
+  o.mesh.check = CheckLevel::Full;
+  const MeshRunResult run = run_mesh(std::move(source), o);
+  ASSERT_EQ(run.scaffold, "voronoi");
+  const nlohmann::json& scaffold = run.report["scaffold"];
+  EXPECT_TRUE(scaffold["ok"].get<bool>());
+  EXPECT_GT(scaffold["cospherical_facets"].get<int64_t>(), 0);
+  EXPECT_TRUE(scaffold["shaped_jacobians"]["ok"].get<bool>());
+  EXPECT_TRUE(scaffold["block_quality"]["ok"].get<bool>());
+  const MeshResult& r = run.mesh;
+  EXPECT_GT(r.scaffold_blocks, 1);
+  EXPECT_EQ(run.report["parameters"]["scaffold_blocks"].get<int>(), r.scaffold_blocks);
   for (const InvariantReport& inv : r.invariants) EXPECT_TRUE(inv.ok()) << inv.id;
   EXPECT_EQ(r.inverted, 0);
   EXPECT_LT(worst_object_volume_error(r), 0.05);

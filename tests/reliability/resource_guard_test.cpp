@@ -65,12 +65,7 @@ TEST(ResourceEstimate, ThePipelineRefusesOverItsLimit) {
   }
 }
 
-TEST(ResourceEstimate, SizesParseAndBadOnesAreRefused) {
-  EXPECT_EQ(parse_bytes("4G", "--max-memory"), uint64_t(4) << 30);
-  EXPECT_EQ(parse_bytes("512MiB", "--max-memory"), uint64_t(512) << 20);
-  EXPECT_EQ(parse_bytes("1000", "--max-memory"), 1000u);
-  for (const char* bad : {"", "G", "-1G", "0", "4X", "nan", "1e30T"})
-    EXPECT_THROW(parse_bytes(bad, "--max-memory"), Error) << bad;
+TEST(ResourceEstimate, PhysicalMemoryIsKnownAndTheDefaultLimitIsBelowIt) {
   EXPECT_GT(physical_memory_bytes(), 0u);
   EXPECT_LE(default_memory_limit(), physical_memory_bytes());
 }

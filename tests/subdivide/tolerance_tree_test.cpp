@@ -34,7 +34,6 @@ TEST(Tolerance, RefusesNonsense) {
   EXPECT_THROW(round_tolerance(-1, 1, ToleranceRounding::Linear, 20), Error);
   EXPECT_THROW(round_tolerance(NAN, 1, ToleranceRounding::Linear, 20), Error);
   EXPECT_THROW(round_tolerance(1e-9, 1, ToleranceRounding::Linear, 20), Error);  // needs 30 levels
-  EXPECT_THROW(parse_rounding("nearest"), Error);
 }
 
 Lattice unit_lattice(int levels) { return Lattice(Box3{{0, 0, 0}, {1, 1, 1}}, levels); }

@@ -1,15 +1,13 @@
-#include "cli/mesh_scaffold.h"
+#include "pipeline/scaffold_stage.h"
 
-#include <cstdio>
-
-#include "io/atomic_file.h"
+#include "core/error.h"
 #include "report/json_values.h"
 #include "scaffold/block_shaping.h"
 #include "scaffold/build_scaffold.h"
 #include "scaffold/scaffold_checks.h"
 #include "scaffold/scaffold_output.h"
 
-namespace hexref::cli {
+namespace hexref {
 
 namespace {
 
@@ -62,56 +60,35 @@ std::shared_ptr<const HexScaffold> voronoi_blocks(const PipelineInput& pin, nloh
   return std::make_shared<HexScaffold>(blocks_of(m.blocks));
 }
 
-int mesh_stop_after_scaffold(const Args& args, const LoadedInput& input, const std::vector<std::string>& notes,
-                             const PipelineInput& pin, bool voronoi, nlohmann::json parameters) {
+ScaffoldOnly scaffold_only(const PipelineInput& pin, bool voronoi) {
   const scaffold::VoronoiScaffold s = voronoi ? scaffold::build_voronoi_scaffold(pin.objects, pin.domain)
                                               : cuboid_scaffold(pin.domain);
-  parameters["scaffold"] = voronoi ? "voronoi" : "cuboid";
-  parameters["stop_after"] = "scaffold";
-  nlohmann::json section = voronoi ? scaffold::scaffold_json(s)
-                                   : nlohmann::json{{"mode", "cuboid"}, {"cells", 1}, {"scaffold_hexes", 1}, {"ok", s.ok()}};
+  ScaffoldOnly out;
+  out.section = voronoi ? scaffold::scaffold_json(s)
+                        : nlohmann::json{{"mode", "cuboid"}, {"cells", 1}, {"scaffold_hexes", 1}, {"ok", s.ok()}};
   if (!voronoi) {
     nlohmann::json inv = nlohmann::json::array();
     for (const auto& r : s.invariants) inv.push_back(invariant_json(r));
-    section["invariants"] = inv;
+    out.section["invariants"] = inv;
   }
-  // What is written is what the meshing would use: the blocks rounded and shaped, each certified valid.
-  HexMesh blocks = scaffold::to_hex_mesh(s.scaffold);
-  bool ok = s.ok();
-  if (voronoi && ok) {
+  // What is returned is what the meshing would use: the blocks rounded and shaped, each certified valid.
+  out.blocks = scaffold::to_hex_mesh(s.scaffold);
+  out.ok = s.ok();
+  if (voronoi && out.ok) {
     const scaffold::MeshingBlocks m = scaffold::meshing_blocks(s.scaffold, pin.domain, {});
-    section["rounded_jacobians"] = invariant_json(m.rounded_jacobians);
-    section["shaped_jacobians"] = invariant_json(m.shaped_jacobians);
-    ok = m.rounded_jacobians.ok() && m.shaped_jacobians.ok();
-    blocks = m.blocks;
+    out.section["rounded_jacobians"] = invariant_json(m.rounded_jacobians);
+    out.section["shaped_jacobians"] = invariant_json(m.shaped_jacobians);
+    out.ok = m.rounded_jacobians.ok() && m.shaped_jacobians.ok();
+    out.blocks = m.blocks;
   }
-  const nlohmann::json report = {{"command", "mesh"},
-                                 {"objects", objects_json(input, notes)},
-                                 {"domain", {{"lo", {pin.domain.lo.x, pin.domain.lo.y, pin.domain.lo.z}},
-                                             {"hi", {pin.domain.hi.x, pin.domain.hi.y, pin.domain.hi.z}}}},
-                                 {"parameters", parameters},
-                                 {"scaffold", section}};
-  if (args.has("--report"))
-    write_file_atomically(*args.value("--report"), [&](std::FILE* f) { std::fputs((report.dump(2) + "\n").c_str(), f); });
-  if (ok || args.has("--keep-invalid")) {
-    std::vector<int32_t> object;
-    for (int32_t c : s.scaffold.cell) object.push_back(voronoi ? s.sites[c].object + 1 : 0);
-    scaffold::write_scaffold_vtu(*args.value("-o"), blocks, s.scaffold.cell, object);
-  }
-  std::printf("hexref mesh: %s scaffold: %zu sites, %zu cells, %zu hexes, %zu points\n", voronoi ? "voronoi" : "cuboid",
-              s.sites.size(), voronoi ? s.diagram.cells.size() : size_t{1}, s.scaffold.hexes.size(), s.scaffold.points.size());
-  for (const auto& r : s.invariants) {
-    if (r.ok()) continue;
-    std::printf("invariant %s FAILED (%lld of %lld): %s\n", r.id.c_str(), (long long)r.violations, (long long)r.checked,
-                r.description.c_str());
-    for (const auto& e : r.examples) std::printf("  %s\n", e.detail.c_str());
-  }
-  if (!ok) {
-    std::printf("%s\n", args.has("--keep-invalid") ? "scaffold written although invariants failed (--keep-invalid)"
-                                                   : "no scaffold written: invariants failed (see above; --keep-invalid writes it)");
-    return 1;
-  }
-  return 0;
+  out.cell = s.scaffold.cell;
+  for (int32_t c : s.scaffold.cell) out.object.push_back(voronoi ? s.sites[c].object + 1 : 0);
+  out.sites = s.sites.size();
+  out.cells = voronoi ? s.diagram.cells.size() : size_t{1};
+  out.hexes = s.scaffold.hexes.size();
+  out.points = s.scaffold.points.size();
+  out.invariants = s.invariants;
+  return out;
 }
 
-}  // namespace hexref::cli
+}  // namespace hexref
