@@ -52,6 +52,7 @@ find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)
 
 add_subdirectory(src)
+add_subdirectory(python)  # the Python module, when pybind11 is found
 add_subdirectory(bench)
 
 if(HEXREF_BUILD_TESTS)

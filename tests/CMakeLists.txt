@@ -12,6 +12,9 @@ foreach(dir ${HEXREF_TEST_DIRS})
       target_compile_definitions(test_${name} PRIVATE HEXREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                  HEXREF_BINARY="$<TARGET_FILE:hexref>" HEXREF_BUILD_DIR="${CMAKE_BINARY_DIR}"
                                  HEXREF_CTEST="${CMAKE_CTEST_COMMAND}")
+      if(name STREQUAL "api")
+        target_link_libraries(test_${name} PRIVATE hexref_shared)  # the public API, as a consumer links it
+      endif()
       if(name STREQUAL "cli")
         target_link_libraries(test_${name} PRIVATE hexref_cli)  # option_values_test.cpp tests the CLI's parsers
       endif()
@@ -23,3 +26,20 @@ foreach(dir ${HEXREF_TEST_DIRS})
     endif()
   endif()
 endforeach()
+
+# The installed package (spec/library.md): `cmake --install` into a scratch prefix, a consumer project built against
+# it with find_package(hexref), run. Needs hexref and hexref_shared built (the default target builds them).
+add_test(NAME Package.ConsumerFindsTheInstalledLibraryAndRunsTheOracle
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_BINARY_DIR}/package_test -P ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_test.cmake)
+set_tests_properties(Package.ConsumerFindsTheInstalledLibraryAndRunsTheOracle PROPERTIES LABELS package TIMEOUT 600)
+
+# The Python module (spec/library.md), from the build tree, with the system Python (numpy and meshio from Debian).
+if(TARGET hexref_python)
+  add_test(NAME Python.ModuleChecksMeshesAndBridgesMeshio
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_hexref.py)
+  set_tests_properties(Python.ModuleChecksMeshesAndBridgesMeshio PROPERTIES LABELS python SKIP_RETURN_CODE 77 TIMEOUT 600
+                       ENVIRONMENT "PYTHONPATH=${HEXREF_PYTHON_DIR};HEXREF_TEST_SCRATCH=${CMAKE_BINARY_DIR}/python_test")
+else()
+  message(STATUS "hexref: no Python module, so no Python tests")
+endif()

@@ -10,8 +10,7 @@
 #include "input/domain.h"
 #include "invariants/check_mesh.h"
 #include "io/hex_mesh_io.h"
-#include "quality/jacobian.h"
-#include "report/json_values.h"
+#include "report/oracle_json.h"
 
 namespace hexref::cli {
 
@@ -56,37 +55,11 @@ int cmd_check(const std::vector<std::string>& argv) {
   if (with_surfaces) {
     std::vector<std::string> notes;
     const LoadedInput input = load_surfaces(args.values("--surface"), notes);
-    expectation.objects = input.objects;
-    for (const auto& info : input.info) {
-      expectation.nesting_depth.push_back(info.orientation.nesting_depth);
-      expectation.euler.push_back(info.topology.euler);
-    }
+    expectation = surface_expectation(input);
   }
   const CheckMeshResult result = check_mesh(mesh, with_surfaces ? &expectation : nullptr, options);
   if (args.has("--json")) {
-    nlohmann::json j;
-    j["mesh"] = {{"file", args.positional()[0]}, {"vertices", mesh.vertices.size()}, {"hexes", mesh.hexes.size()},
-                 {"hanging_nodes", mesh.hanging.size()}};
-    j["ok"] = result.ok();
-    j["strict"] = result.strict;
-    j["warnings"] = result.warnings();
-    j["domain"] = {{"box", {{result.domain.lo.x, result.domain.lo.y, result.domain.lo.z},
-                            {result.domain.hi.x, result.domain.hi.y, result.domain.hi.z}}},
-                   {"checked_as_box", result.box_domain}};
-    const JacobianSummary q = summarize_jacobians(mesh);  // for benchmarks comparing meshers (tools/bench)
-    j["quality"] = {{"min_scaled_jacobian", q.min_scaled_jacobian}, {"mean_scaled_jacobian", q.mean_scaled_jacobian},
-                    {"inverted", q.inverted}, {"validity", validity_json(q)}};
-    if (with_surfaces)
-      j["distances"] = {{"tolerance", result.tolerance}, {"surface_tolerance", result.surface_tolerance},
-                        {"max_distance_mesh_to_surface", result.max_distance_mesh_to_surface},
-                        {"max_distance_surface_to_mesh", result.max_distance_surface_to_mesh}};
-    nlohmann::json inv = nlohmann::json::array();
-    for (const auto& r : result.invariants) {
-      nlohmann::json one = invariant_json(r);
-      one["fails"] = r.fails(result.strict);
-      inv.push_back(one);
-    }
-    j["invariants"] = inv;
+    const nlohmann::json j = check_json(args.positional()[0], mesh, result, with_surfaces);
     std::printf("%s\n", j.dump(2).c_str());
   } else {
     std::printf("%s: %zu hexes, %zu vertices, %zu hanging nodes\n", args.positional()[0].c_str(), mesh.hexes.size(),

@@ -11,7 +11,7 @@
 #include "core/error.h"
 #include "input/read_surfaces.h"
 #include "io/hex_mesh_io.h"
-#include "report/json_values.h"
+#include "report/oracle_json.h"
 #include "tet2hex/mesh_summary.h"
 
 namespace hexref::cli {
@@ -22,29 +22,6 @@ const std::vector<OptionSpec> kCompareOptions = {
     {"--json", false, "print JSON"},
     {"--help", false, "this help"},
 };
-
-nlohmann::json summary_json(const std::string& file, const MeshSummary& s, bool surfaces) {
-  nlohmann::json j = {{"file", file}, {"hexes", s.hexes}, {"vertices", s.vertices}, {"hanging_nodes", s.hanging},
-                      {"ok", s.check.ok()}, {"inverted", s.jacobians.inverted},
-                      {"min_scaled_jacobian", s.jacobians.min_scaled_jacobian},
-                      {"mean_scaled_jacobian", s.jacobians.mean_scaled_jacobian},
-                      {"validity", validity_json(s.jacobians)}};
-  nlohmann::json regions = nlohmann::json::array();
-  for (const auto& r : s.regions) {
-    nlohmann::json x = {{"region", r.region}, {"mesh", r.mesh}};
-    if (surfaces) x["exact"] = r.exact, x["error"] = r.mesh - r.exact;
-    regions.push_back(x);
-  }
-  j["regions"] = regions;
-  if (surfaces)
-    j["distances"] = {{"mesh_to_surface", s.check.max_distance_mesh_to_surface},
-                      {"surface_to_mesh", s.check.max_distance_surface_to_mesh},
-                      {"tolerance", s.check.tolerance}};
-  nlohmann::json inv = nlohmann::json::array();
-  for (const auto& r : s.check.invariants) inv.push_back(invariant_json(r));
-  j["invariants"] = inv;
-  return j;
-}
 
 std::string failed(const MeshSummary& s) {
   std::string out;
@@ -77,8 +54,7 @@ int cmd_compare(const std::vector<std::string>& argv) {
   const MeshSummary sb = summarize_mesh(b, with_surfaces ? &input : nullptr);
   const bool ok = sa.check.ok() && sb.check.ok();
   if (args.has("--json")) {
-    const nlohmann::json j = {{"a", summary_json(fa, sa, with_surfaces)}, {"b", summary_json(fb, sb, with_surfaces)},
-                              {"hex_ratio_a_over_b", sb.hexes ? double(sa.hexes) / double(sb.hexes) : 0.0}, {"ok", ok}};
+    const nlohmann::json j = compare_json(fa, sa, fb, sb, with_surfaces);
     std::printf("%s\n", j.dump(2).c_str());
     return ok ? 0 : 1;
   }

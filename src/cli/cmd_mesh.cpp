@@ -96,8 +96,6 @@ MeshOptions mesh_options(const Args& args) {
   o.tolerance = args.number("--tolerance", 0);
   if (args.has("--tolerance") && !(o.tolerance > 0)) throw Error(ErrorKind::BadOption, "--tolerance must be positive");
   o.levels = args.integer("--levels", 6);
-  if (o.levels < 1 || o.levels > Lattice::kMaxLevels)
-    throw Error(ErrorKind::BadOption, "--levels must be between 1 and " + std::to_string(Lattice::kMaxLevels));
   o.rounding = parse_rounding(args.value("--tolerance-rounding").value_or("linear"));
   const std::string split = args.value("--split").value_or("adaptive");
   if (split == "adaptive") o.split = SplitMode::Adaptive;
@@ -112,32 +110,18 @@ MeshOptions mesh_options(const Args& args) {
   else if (check == "full") o.check = CheckLevel::Full;
   else throw Error(ErrorKind::BadOption, "--check must be cheap or full, not '" + check + "'");
   o.final_split.cut_clamp = args.number("--cut-clamp", 0.25);
-  if (!(o.final_split.cut_clamp >= 0.01 && o.final_split.cut_clamp <= 0.45))
-    throw Error(ErrorKind::BadOption, "--cut-clamp must be in [0.01, 0.45]");
   o.extra_levels = args.integer("--extra-levels", 2);
-  if (o.extra_levels < 0 || o.extra_levels > 4) throw Error(ErrorKind::BadOption, "--extra-levels must be in [0, 4]");
   o.split_tunnels = args.has("--split-tunnels");
   o.topology_raise = !args.has("--no-topology-raise");
   o.thin_part_repair = !args.has("--no-thin-part-repair");
   o.final_split.merge_interior = args.has("--merge-interior");
   o.snap_factor = args.number("--snap-factor", 1.0);
-  if (!(o.snap_factor >= 0 && o.snap_factor <= 2)) throw Error(ErrorKind::BadOption, "--snap-factor must be in [0, 2]");
   o.smooth.steps = args.integer("--smooth", 10);
-  if (o.smooth.steps < 0 || o.smooth.steps > 1000) throw Error(ErrorKind::BadOption, "--smooth must be in [0, 1000]");
   o.smooth.min_quality = args.number("--smooth-quality", 0.3);
-  if (!(o.smooth.min_quality >= 0 && o.smooth.min_quality < 1))
-    throw Error(ErrorKind::BadOption, "--smooth-quality must be in [0, 1)");
   o.optimise.sweeps = args.integer("--optimise", 4);
-  if (o.optimise.sweeps < 0 || o.optimise.sweeps > 100) throw Error(ErrorKind::BadOption, "--optimise must be in [0, 100]");
   o.optimise.target = args.number("--optimise-target", 0.5);
-  if (!(o.optimise.target > 0 && o.optimise.target <= 1))
-    throw Error(ErrorKind::BadOption, "--optimise-target must be in (0, 1]");
   o.distance_fit.passes = args.integer("--distance-fit", 4);
-  if (o.distance_fit.passes < 0 || o.distance_fit.passes > 100)
-    throw Error(ErrorKind::BadOption, "--distance-fit must be in [0, 100]");
   o.crease_fit.rounds = args.integer("--crease-fit", 16);
-  if (o.crease_fit.rounds < 0 || o.crease_fit.rounds > 100)
-    throw Error(ErrorKind::BadOption, "--crease-fit must be in [0, 100]");
   if (args.has("--features") && args.has("--no-features"))
     throw Error(ErrorKind::BadOption, "give --features or --no-features, not both");
   o.features.enabled = !args.has("--no-features");
@@ -150,11 +134,11 @@ MeshOptions mesh_options(const Args& args) {
   };
   o.features.cos_sharp = angle("--feature-angle", 0.9);
   o.features.cos_corner = angle("--corner-angle", 0.7);
-  if (args.has("--merge-angle")) {
+  if (args.has("--merge-angle")) {  // given, it must be an angle (the library's negative default means off)
     o.boundary_merge.max_angle_degrees = args.number("--merge-angle", 0);
-    if (!(o.boundary_merge.max_angle_degrees >= 0 && o.boundary_merge.max_angle_degrees < 90))
-      throw Error(ErrorKind::BadOption, "--merge-angle must be in [0, 90) degrees");
+    if (!(o.boundary_merge.max_angle_degrees >= 0)) throw Error(ErrorKind::BadOption, "--merge-angle must be in [0, 90) degrees");
   }
+  check_mesh_options(o);
   return o;
 }
 

@@ -113,6 +113,16 @@ bool check_domain(const HexMesh& mesh, const CheckMeshOptions& options, CheckMes
 
 }  // namespace
 
+SurfaceExpectation surface_expectation(const LoadedInput& input) {
+  SurfaceExpectation e;
+  e.objects = input.objects;
+  for (const auto& info : input.info) {
+    e.nesting_depth.push_back(info.orientation.nesting_depth);
+    e.euler.push_back(info.topology.euler);
+  }
+  return e;
+}
+
 CheckMeshResult check_mesh(const HexMesh& mesh, const SurfaceExpectation* surfaces, const CheckMeshOptions& options) {
   CheckMeshResult result;
   result.bounds = bounds_of(mesh);

@@ -12,6 +12,7 @@
 #include "core/hex_mesh.h"
 #include "core/invariant_report.h"
 #include "core/surface.h"
+#include "input/load_input.h"
 
 namespace hexref {
 
@@ -20,6 +21,9 @@ struct SurfaceExpectation {
   std::vector<int> nesting_depth;
   std::vector<int64_t> euler;
 };
+
+// The expectation from validated, oriented objects (input/load_input.h).
+SurfaceExpectation surface_expectation(const LoadedInput& input);
 
 struct CheckMeshOptions {
   double tolerance = 0;  // model units; 0 = the longest edge of an interface quad (the mesh's own resolution)

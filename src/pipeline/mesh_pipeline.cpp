@@ -8,6 +8,7 @@
 #include <cmath>
 #include <optional>
 
+#include "core/error.h"
 #include "core/parallel.h"
 
 #include "invariants/face_coverage.h"
@@ -205,12 +206,34 @@ PipelineInput make_pipeline_input(const LoadedInput& input, const Box3& domain) 
   return p;
 }
 
+void check_mesh_options(const MeshOptions& o) {
+  auto require = [](bool ok, const std::string& what) {
+    if (!ok) throw Error(ErrorKind::BadOption, what);
+  };
+  require(o.tolerance >= 0 && std::isfinite(o.tolerance), "--tolerance must be positive");
+  require(o.levels >= 1 && o.levels <= Lattice::kMaxLevels,
+          "--levels must be between 1 and " + std::to_string(Lattice::kMaxLevels));
+  require(o.final_split.cut_clamp >= 0.01 && o.final_split.cut_clamp <= 0.45, "--cut-clamp must be in [0.01, 0.45]");
+  require(o.extra_levels >= 0 && o.extra_levels <= 4, "--extra-levels must be in [0, 4]");
+  require(o.snap_factor >= 0 && o.snap_factor <= 2, "--snap-factor must be in [0, 2]");
+  require(o.smooth.steps >= 0 && o.smooth.steps <= 1000, "--smooth must be in [0, 1000]");
+  require(o.smooth.min_quality >= 0 && o.smooth.min_quality < 1, "--smooth-quality must be in [0, 1)");
+  require(o.optimise.sweeps >= 0 && o.optimise.sweeps <= 100, "--optimise must be in [0, 100]");
+  require(o.optimise.target > 0 && o.optimise.target <= 1, "--optimise-target must be in (0, 1]");
+  require(o.distance_fit.passes >= 0 && o.distance_fit.passes <= 100, "--distance-fit must be in [0, 100]");
+  require(o.crease_fit.rounds >= 0 && o.crease_fit.rounds <= 100, "--crease-fit must be in [0, 100]");
+  require(o.features.cos_sharp > 0 && o.features.cos_sharp <= 1, "--feature-angle must be in (0, 90) degrees");
+  require(o.features.cos_corner > 0 && o.features.cos_corner <= 1, "--corner-angle must be in (0, 90) degrees");
+  require(o.boundary_merge.max_angle_degrees < 90, "--merge-angle must be in [0, 90) degrees");
+}
+
 RoundedTolerance requested_tolerance(const MeshOptions& options, double longest_side) {
   return options.tolerance > 0 ? round_tolerance(options.tolerance, longest_side, options.rounding, Lattice::kMaxLevels)
                                : tolerance_from_levels(options.levels, longest_side);
 }
 
 MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& options, const ProgressCallback& progress) {
+  check_mesh_options(options);
   MeshResult result;
   Stopwatch clock(result.timings);
   auto say = [&](const std::string& s) {

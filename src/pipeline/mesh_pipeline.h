@@ -137,6 +137,9 @@ struct MeshResult {
   }
 };
 
+// The ranges a run accepts; Error(BadOption) naming the `hexref mesh` option otherwise. run_mesh_pipeline checks them.
+void check_mesh_options(const MeshOptions& options);
+
 // The tolerance a run starts from (S27): options.tolerance rounded in options.rounding, else options.levels, on a domain
 // whose longest side is `longest_side`. The one place that turns the user's choice into levels.
 RoundedTolerance requested_tolerance(const MeshOptions& options, double longest_side);

@@ -94,6 +94,8 @@ const char* scaffold_choice_name(ScaffoldChoice choice) {
 }
 
 MeshRunResult run_mesh(MeshSource source, const MeshRunOptions& options, const StageProgress& progress) {
+  check_mesh_options(options.mesh);  // before any work
+  if (options.threads < 0) throw Error(ErrorKind::BadOption, "threads must not be negative (0: all cores)");
   std::optional<ThreadLimit> threads;
   if (options.threads > 0) threads.emplace(options.threads);
   MeshRunResult out;

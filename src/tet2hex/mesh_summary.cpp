@@ -22,14 +22,7 @@ MeshSummary summarize_mesh(const HexMesh& mesh, const LoadedInput* surfaces) {
   s.hexes = mesh.hexes.size();
   s.vertices = mesh.vertices.size();
   s.hanging = mesh.hanging.size();
-  SurfaceExpectation expectation;
-  if (surfaces) {
-    expectation.objects = surfaces->objects;
-    for (const auto& info : surfaces->info) {
-      expectation.nesting_depth.push_back(info.orientation.nesting_depth);
-      expectation.euler.push_back(info.topology.euler);
-    }
-  }
+  const SurfaceExpectation expectation = surfaces ? surface_expectation(*surfaces) : SurfaceExpectation{};
   s.check = check_mesh(mesh, surfaces ? &expectation : nullptr, {});
   s.jacobians = summarize_jacobians(mesh);
   int regions = surfaces ? static_cast<int>(surfaces->objects.size()) + 1 : 1;
