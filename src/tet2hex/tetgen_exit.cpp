@@ -8,7 +8,9 @@
 
 class tetgenmesh;
 
-void terminatetetgen(tetgenmesh*, int code) { _exit(hexref::kTetgenExitBase + (code & 63)); }
+// Default visibility: the stage libraries are built hidden (src/CMakeLists.txt), and a hidden definition would not
+// interpose libtet.so's.
+__attribute__((visibility("default"))) void terminatetetgen(tetgenmesh*, int code) { _exit(hexref::kTetgenExitBase + (code & 63)); }
 
 namespace hexref {
 int tetgen_exit_base() { return kTetgenExitBase; }
