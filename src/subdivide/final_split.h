@@ -1,13 +1,17 @@
 // The last tri-linear split (paper S30, S31, S35-S38): every leaf cell becomes hexahedra.
-// A leaf whose corners all lie in one region is split 2x2x2 at lattice points. A leaf whose corners lie in
-// two regions is cut along the marching-cubes surface of the object between them (boundary_cell.h) and each
-// piece is midpoint-subdivided (midpoint_subdivision.h). Every derived point is keyed combinatorially
-// (lattice key, or the sorted ids of the entity it comes from), so no vertex is ever created twice and
-// neighbouring cells split shared faces identically: the mesh conforms by construction.
+// A leaf whose corners all lie in one region is split 2x2x2 at lattice points (or kept whole, S58, or filled with
+// its transition template, src/transition/). A leaf whose corners lie in two regions is cut along the
+// marching-cubes surface of the object between them (boundary_cell.h) and each piece is midpoint-subdivided
+// (midpoint_subdivision.h). The nouns it is made of, each in its own file:
+//  - vertex_hash.h: every point keyed combinatorially (S31), so the mesh conforms by construction;
+//  - corner_snapping.h, digital_topology.h: BOUNDARY corners moved across the surface (S38);
+//  - thin_part_repair.h: corners snapped into parts thinner than a cell;
+//  - face_decisions.h: one cut per ambiguous face, bridges avoided;
+//  - hanging_nodes.h: the constraints of the vertices a level jump leaves on coarse faces (S32, S60).
 //
 // Arithmetic: cut-point positions are floating point, clamped to [clamp, 1-clamp] of their cell edge so that
-// no sliver is made; the orientation of every hex made from a piece is checked exactly (orient3d on the
-// written doubles) and a failing piece retries with another centre.
+// no sliver is made; every hex made from a piece is certified valid (the move gate's predicate) and a failing
+// piece retries with another centre.
 #pragma once
 #include <cstdint>
 #include <map>
@@ -17,6 +21,7 @@
 #include "core/hex_mesh.h"
 #include "octree/surface_index.h"
 #include "subdivide/cell_tree.h"
+#include "subdivide/face_decisions.h"  // SurfacesTooClose
 #include "subdivide/thin_parts.h"
 #include "subdivide/vertex_classification.h"
 
@@ -52,13 +57,6 @@ struct FinalSplitStats {
   int64_t inverted_pieces = 0;         // pieces no centre could make positive
   std::map<std::string, int64_t> cases;  // MC33 case id -> cells
   std::map<std::string, int64_t> inverted_piece_cases;  // MC33 case id -> pieces left inverted
-};
-
-// Thrown when a leaf's corners lie in regions that no single surface separates: two surfaces pass through one
-// cell closer than the resolution (S38: such cells need further splitting).
-class SurfacesTooClose : public Error {
- public:
-  using Error::Error;
 };
 
 HexMesh build_final_mesh(const CellTree& tree, const SurfaceIndex& surfaces, const CornerField& corners,
