@@ -62,6 +62,10 @@ TEST(DigitalTopology, PointsWhoseMoveChangesTheTopologyAreNotSimple) {
   EXPECT_FALSE(simple_point(where([](int, int, int) { return true; })));
   EXPECT_FALSE(simple_point(where([](int x, int y, int) { return x == 0 && y == 0; })));
   EXPECT_FALSE(simple_point(where([](int, int, int z) { return z == 0; })));
+  // Two face neighbours touching each other only diagonally: one part for (26, 6), two for (6, 26).
+  const Neighbourhood elbow = where([](int x, int y, int z) { return z == 0 && x >= 0 && y >= 0 && x + y == 1; });
+  EXPECT_TRUE(simple_26_6(elbow));
+  EXPECT_FALSE(simple_point(elbow));
   const Neighbourhood ring = where([](int x, int y, int z) { return z == 0 && (x != 0 || y != 0); });
   EXPECT_FALSE(simple_26_6(ring));
   EXPECT_FALSE(simple_point(ring));

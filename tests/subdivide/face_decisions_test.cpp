@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "block_scaffold.h"
 #include "final_split_fixture.h"
 #include "octree/surface_index.h"
 #include "subdivide/boundary_cell.h"
@@ -70,6 +71,24 @@ TEST(FaceDecisions, TheFaceKeyIsTheSameFromBothCells) {
   EXPECT_EQ(leaf_face_key(ka, fa), std::make_pair(key_of(2, 2, 4), key_of(4, 4, 4)));
   for (int f = 0; f < 6; ++f)
     if (f != fa) EXPECT_NE(leaf_face_key(ka, f), leaf_face_key(ka, fa));
+}
+
+// A block of a hex scaffold may number a cell's corners in any rotation: the face key does not depend on it.
+TEST(FaceDecisions, TheFaceKeyIgnoresTheCornerNumbering) {
+  const std::array<uint64_t, 8> key = {40, 17, 93, 5, 61, 28, 77, 12};
+  auto corner_set = [](const std::array<uint64_t, 8>& k, int f) {
+    std::array<uint64_t, 4> s;
+    for (int i = 0; i < 4; ++i) s[i] = k[kHexFaces[f][i]];
+    std::sort(s.begin(), s.end());
+    return s;
+  };
+  for (const std::array<int, 8>& rotation : testing::cube_rotations()) {
+    std::array<uint64_t, 8> turned;
+    for (int c = 0; c < 8; ++c) turned[c] = key[rotation[c]];
+    for (int g = 0; g < 6; ++g)
+      for (int f = 0; f < 6; ++f)
+        if (corner_set(turned, g) == corner_set(key, f)) EXPECT_EQ(leaf_face_key(turned, g), leaf_face_key(key, f));
+  }
 }
 
 TEST(FaceDecisions, TheDecidersSeparationIsKeptWhereItMakesNoBridge) {

@@ -68,6 +68,19 @@ TEST(VertexClassification, EveryLeafCornerGetsItsRegionAndClass) {
   EXPECT_THROW(field.at(Lattice::cuboid_key({1, 1, 1})), std::out_of_range);  // an odd point is no leaf corner
 }
 
+TEST(VertexClassification, TheBandIsInclusive) {
+  // Box faces at 5/16 and 11/16: the leaf corners at 1/4, 3/8, 5/8 and 3/4 are exactly 1/16 from them.
+  const std::vector<SurfaceObject> objects = {testing::box_object({0.3125, 0.3125, 0.3125}, {0.6875, 0.6875, 0.6875})};
+  const SurfaceIndex surfaces(objects, {0}, testing::kUnitBox, 6);
+  const CellTree tree = testing::uniform_tree(4);
+  ClassificationStats stats;
+  const CornerField field = classify_leaf_corners(tree, surfaces, 0.0625, stats);
+  EXPECT_EQ(field.at(Lattice::cuboid_key({6, 8, 8})).vclass, VertexClass::Boundary);  // 3/8: inside, 1/16 away
+  EXPECT_EQ(field.at(Lattice::cuboid_key({4, 8, 8})).vclass, VertexClass::Boundary);  // 1/4: outside, 1/16 away
+  EXPECT_EQ(field.at(Lattice::cuboid_key({8, 8, 8})).vclass, VertexClass::In);
+  EXPECT_EQ(field.at(Lattice::cuboid_key({2, 8, 8})).vclass, VertexClass::Out);
+}
+
 TEST(ThinEdges, AWallBetweenTwoCornerPlanesIsFoundOnEveryEdgeThroughIt) {
   // A slab 0.02 thick between the corner planes z = 0.5 and 0.625 of the leaves (levels 4: leaf edge 0.125).
   const std::vector<SurfaceObject> objects = {testing::box_object({0.2, 0.2, 0.52}, {0.8, 0.8, 0.54})};
@@ -169,6 +182,11 @@ TEST(FinalSplit, MergedInteriorLeavesAreOneHexEach) {
   EXPECT_EQ(plain.mesh.hexes.size() - m.mesh.hexes.size(), 7 * size_t(m.stats.merged_cells));
   EXPECT_FALSE(m.mesh.hanging.empty());  // the merged hexes' faces carry their neighbours' nodes
   expect_every_invariant(m.mesh);
+  // Adaptive: only leaves whose face and edge neighbours share their level are kept whole (else a level jump of 2).
+  const CellTree adaptive = adaptive_tree(b.surfaces, 5);
+  const Split a = split(b, adaptive, options);
+  EXPECT_GT(a.stats.merged_cells, 0);
+  expect_every_invariant(a.mesh);
 }
 
 TEST(FinalSplit, TwoSurfacesInOneCellAreANamedErrorAndCounted) {

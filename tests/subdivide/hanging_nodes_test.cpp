@@ -73,6 +73,17 @@ TEST(HangingNodes, AnEdgeJumpHasOneAndAConformingSplitNone) {
   EXPECT_EQ(hanging[0].vertex, m.id(4, 4, 2));
   EXPECT_EQ(hanging[0].kind, 2);
 
+  // The finest jump: a box of 2 lattice units next to one of 1.
+  TwoToOne fine;
+  fine.box({0, 0, 0}, 2);
+  fine.box({2, 0, 0}, 1);
+  hanging = find_hanging_nodes(fine.boxes, fine.hash);
+  ASSERT_EQ(hanging.size(), 3u);  // the face centre (2, 1, 1) and the edge midpoints (2, 1, 0), (2, 0, 1)
+  EXPECT_EQ(hanging[0].vertex, fine.id(2, 1, 0));
+  EXPECT_EQ(hanging[1].vertex, fine.id(2, 0, 1));
+  EXPECT_EQ(hanging[2].vertex, fine.id(2, 1, 1));
+  EXPECT_EQ(hanging[2].kind, 4);
+
   TwoToOne conforming;
   for (int octant = 0; octant < 8; ++octant)
     conforming.box({(octant & 1) * 2u, ((octant >> 1) & 1) * 2u, ((octant >> 2) & 1) * 2u}, 2);

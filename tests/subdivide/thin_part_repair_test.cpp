@@ -1,6 +1,7 @@
-// Thin-part repair (subdivide/thin_part_repair.h) on a hand-built wall: the corner plane k = 8 of a uniform tree
-// (levels 4) is in the object for i <= 4 (the sampled part) and crossed by thin edges (i, j, 8)-(i, j, 10) for
-// i >= 6 (the part no corner samples). The repair grows the sampled part along the plane into the whole wall.
+// Thin-part repair (subdivide/thin_part_repair.h) on a hand-built wall: the corner planes k = 8 and 10 of a uniform
+// tree (levels 4) are in the object for i <= 4 (the sampled part), and the thin edges (i, j, 8)-(i, j, 10) for
+// i >= 6 cross the part no corner samples. The repair grows the sampled part along the plane k = 8 (the nearer
+// corners) into the whole wall; the edges are listed farthest first, so it takes one pass per column of corners.
 #include <gtest/gtest.h>
 
 #include "final_split_fixture.h"
@@ -16,13 +17,13 @@ struct Wall {
   CellTree tree = testing::uniform_tree(4);
   CornerField field = testing::hand_field(tree, [](LatticeIndex p) {
     CornerData d;
-    d.region = (p.k == 8 && p.i <= 4) ? 1 : 0;
+    d.region = ((p.k == 8 || p.k == 10) && p.i <= 4) ? 1 : 0;
     d.distance = p.k == 8 ? 0.01 : p.k == 10 ? 0.02 : 1.0;
     return d;
   });
   std::vector<ThinEdge> edges;
   Wall() {
-    for (uint32_t i = 6; i <= 16; i += 2)
+    for (uint32_t i = 16; i >= 6; i -= 2)
       for (uint32_t j = 0; j <= 16; j += 2) edges.push_back({{0, {i, j, 8}}, {0, {i, j, 10}}, 0, true, 0.01, {}});
   }
 };
