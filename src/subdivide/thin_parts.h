@@ -2,7 +2,7 @@
 // corner sampling of S34 does not see. A leaf edge whose two corners lie in one region but which the surface
 // crosses (an even number of times, at least twice) passes through such a part; where the missed part is a wall,
 // the interface gets a hole in it (one handle too many), where it is a gap, a bridge across it.
-// find_thin_edges lists those edges (the snapping repair of final_split uses them); summarize_thin_parts says
+// find_thin_edges lists those edges (thin_part_repair.h snaps corners into them); summarize_thin_parts says
 // where they are, for the report when an interface's topology differs from its surface's.
 //
 // Arithmetic: corner regions are exact (CornerField); the crossing positions are floating point
