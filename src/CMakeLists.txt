@@ -56,7 +56,10 @@ set_target_properties(hexref_shared PROPERTIES OUTPUT_NAME hexref EXPORT_NAME he
 target_include_directories(hexref_shared PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                            $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(hexref_shared PRIVATE hexref_lib)
-target_link_options(hexref_shared PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+target_link_options(hexref_shared PRIVATE -Wl,--exclude-libs,ALL)
+if(NOT (HEXREF_ASAN OR HEXREF_TSAN OR HEXREF_FUZZ))  # sanitized shared objects leave the runtime's symbols to the executable that loads them
+  target_link_options(hexref_shared PRIVATE -Wl,--no-undefined)
+endif()
 target_compile_options(hexref_shared PRIVATE ${HEXREF_WARNINGS})
 
 # The CLI's commands as a library (tests/cli tests its option parsers directly), and main.

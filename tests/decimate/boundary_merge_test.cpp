@@ -12,6 +12,7 @@
 #include "octree/surface_index.h"
 #include "quality/hex_volume.h"
 #include "quality/jacobian.h"
+#include "support/box_object.h"
 
 namespace hexref {
 namespace {
@@ -41,18 +42,8 @@ HexMesh grid_mesh() {
 
 // The block [2, 6]^3 as 12 outward triangles.
 SurfaceObject block_surface() {
-  SurfaceObject o;
+  SurfaceObject o = testing::box_object({kLo, kLo, kLo}, {kHi, kHi, kHi});
   o.file = "block";
-  for (int c = 0; c < 8; ++c)
-    o.mesh.vertices.push_back({double(c & 1 ? kHi : kLo), double(c & 2 ? kHi : kLo), double(c & 4 ? kHi : kLo)});
-  const std::array<std::array<uint32_t, 4>, 6> quads = {
-      {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}}};
-  for (const auto& q : quads) {
-    o.mesh.triangles.push_back({q[0], q[1], q[2]});
-    o.mesh.triangles.push_back({q[0], q[2], q[3]});
-  }
-  for (size_t t = 0; t < o.mesh.triangles.size(); ++t) o.source_triangle.push_back(static_cast<int64_t>(t));
-  for (size_t v = 0; v < o.mesh.vertices.size(); ++v) o.source_vertex.push_back(static_cast<int64_t>(v));
   return o;
 }
 
