@@ -2,6 +2,7 @@
 // the enclosed volume of a box mesh with cavities.
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <string>
 
 #include "invariants/face_coverage.h"
@@ -20,12 +21,44 @@ std::vector<std::array<uint32_t, 4>> boundary_faces(const HexMesh& mesh, const F
   return out;
 }
 
+// A boundary vertex m strictly inside boundary edge (a, b), with (a, m) and (m, b) boundary edges as well: two
+// sheets of faces lying on each other, a coarse face against its finer neighbours, which a closed surface test
+// cannot see (both sheets are closed and oppositely oriented). Collinear within 1e-9 in the sine of the angle at
+// m (hanging nodes sit at their constraint within 1e-12, I-HANG): floating, a tolerance like I-HANG's.
+bool lies_inside_edge(const Vec3& a, const Vec3& m, const Vec3& b) {
+  const Vec3 am = m - a, mb = b - m;
+  const double lengths = norm(am) * norm(mb);
+  return dot(am, mb) > 0 && norm(cross(am, mb)) <= 1e-9 * lengths;
+}
+
+void find_t_junctions(const HexMesh& mesh, const std::vector<std::pair<uint32_t, uint32_t>>& directed,
+                      InvariantReport& r) {
+  std::vector<std::pair<uint32_t, uint32_t>> edges;  // undirected, (low, high), each once
+  for (const auto& [a, b] : directed) edges.push_back({std::min(a, b), std::max(a, b)});
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  std::vector<std::vector<uint32_t>> around(mesh.vertices.size());
+  for (const auto& [a, b] : edges) around[a].push_back(b), around[b].push_back(a);
+  for (auto& n : around) std::sort(n.begin(), n.end());
+  std::vector<uint32_t> common;
+  for (const auto& [a, b] : edges) {
+    common.clear();
+    std::set_intersection(around[a].begin(), around[a].end(), around[b].begin(), around[b].end(),
+                          std::back_inserter(common));
+    for (uint32_t m : common)
+      if (lies_inside_edge(mesh.vertices[a], mesh.vertices[m], mesh.vertices[b]))
+        r.add_violation(-1, "vertex " + std::to_string(m) + " lies on boundary edge (" + std::to_string(a) + ", " +
+                                std::to_string(b) + "): a hanging node the mesh does not declare (a T-junction; " +
+                                "hexref's own files declare them in <mesh>.hanging.txt or .hex)");
+  }
+}
+
 }  // namespace
 
 InvariantReport check_closed_boundary(const HexMesh& mesh) { return check_closed_boundary(mesh, FaceTable(mesh)); }
 
 InvariantReport check_closed_boundary(const HexMesh& mesh, const FaceTable& faces) {
-  InvariantReport r{"I-CONF", "every face is shared by at most two hexes, on opposite sides, and the faces used once form a closed, consistently oriented quad surface", 0, 0, {}};
+  InvariantReport r{"I-CONF", "every face is shared by at most two hexes, on opposite sides, and the faces used once form a closed, consistently oriented quad surface without T-junctions", 0, 0, {}};
   faces.for_each_group([&](const FaceTable::Group& g) {
     ++r.checked;
     if (g.size() < 2) return;
@@ -48,6 +81,7 @@ InvariantReport check_closed_boundary(const HexMesh& mesh, const FaceTable& face
       r.add_violation(-1, "boundary edge (" + std::to_string(e.first) + ", " + std::to_string(e.second) +
                               ") is not shared by exactly two oppositely oriented boundary faces");
   }
+  find_t_junctions(mesh, directed, r);
   return r;
 }
 

@@ -182,5 +182,34 @@ TEST(Cavities, HexrefOutputCoversItsBoxAndADeletedHexIsACavity) {
     EXPECT_EQ(inv.ok(), inv.id != "I-CAVITY") << inv.id << ": " << (inv.examples.empty() ? "" : inv.examples[0].detail);
 }
 
+// The same adaptive mesh with its hanging nodes not declared (a file without its sidecar, another mesher's 2:1
+// output): every coarse face lies on its four finer neighbours, two closed, oppositely oriented sheets that a
+// closed-surface test accepts; I-CONF names the T-junctions. The uniform mesh of the same input has none.
+TEST(Folds, UndeclaredHangingNodesAreTJunctions) {
+  LoadedInput loaded = prepare_objects({{"icosphere", examples::icosphere({0.013, 0.021, 0.007}, 1.0, 3)}});
+  const PipelineInput input = make_pipeline_input(loaded, Box3{{-1.5, -1.5, -1.5}, {1.5, 1.5, 1.5}});
+  MeshOptions options;
+  options.levels = 4;
+  HexMesh m = run_mesh_pipeline(input, options, {}).mesh;
+  ASSERT_FALSE(m.hanging.empty());
+  const size_t hanging = m.hanging.size();
+  m.hanging.clear();
+  const CheckMeshResult r = check_mesh(m, nullptr, {});
+  EXPECT_FALSE(r.ok());
+  int64_t t_junctions = 0;
+  bool first_named = false;
+  for (const auto& inv : r.invariants) {
+    if (inv.id != "I-CONF") continue;
+    t_junctions = inv.violations;
+    for (const auto& e : inv.examples) first_named |= e.detail.find("T-junction") != std::string::npos;
+  }
+  EXPECT_GE(t_junctions, static_cast<int64_t>(hanging) / 4) << "one violation per coarse edge with a midpoint";
+  EXPECT_TRUE(first_named);
+  options.split = SplitMode::Uniform;
+  const HexMesh uniform = run_mesh_pipeline(input, options, {}).mesh;
+  ASSERT_TRUE(uniform.hanging.empty());
+  EXPECT_TRUE(check_mesh(uniform, nullptr, {}).ok());
+}
+
 }  // namespace
 }  // namespace hexref

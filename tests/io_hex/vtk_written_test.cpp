@@ -91,7 +91,8 @@ TEST(HexIoVtkWritten, MeshioDefaultsReadBack) {
   }
 }
 
-// The oracle reads what users have: a valid hexref mesh rewritten by meshio with its defaults passes every check.
+// The oracle reads what users have: a valid hexref mesh rewritten by meshio with its defaults passes every check
+// once its hanging nodes are declared (meshio writes no sidecar: without it they are T-junctions, I-CONF).
 TEST(HexIoVtkWritten, CheckPassesOnMeshioCompressedMesh) {
   if (!have_python_module("meshio")) GTEST_SKIP() << "meshio is not importable by /usr/bin/python3 (apt install python3-meshio)";
   const fs::path dir = scratch_dir("meshio-check");
@@ -103,6 +104,10 @@ TEST(HexIoVtkWritten, CheckPassesOnMeshioCompressedMesh) {
   run_python(dir, kMeshioWrite, {mesh, rewritten, "default"});
   ASSERT_NE(read_text(rewritten).find("vtkZLibDataCompressor"), std::string::npos);
   expect_read_back(read_hex_mesh(mesh), rewritten);
+  const CommandResult undeclared = run_hexref({"check", rewritten, "--surface", surface});
+  EXPECT_EQ(undeclared.exit_code, 1) << undeclared.output;
+  EXPECT_NE(undeclared.output.find("T-junction"), std::string::npos) << undeclared.output;
+  fs::copy_file(mesh + ".hanging.txt", rewritten + ".hanging.txt");
   const CommandResult check = run_hexref({"check", rewritten, "--surface", surface});
   EXPECT_EQ(check.exit_code, 0) << check.output;
 }
