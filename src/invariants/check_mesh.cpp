@@ -134,7 +134,8 @@ CheckMeshResult check_mesh(const HexMesh& mesh, const SurfaceExpectation* surfac
   inv.push_back(check_hex_vertices(mesh));
   progress.advance();
   if (!inv.back().ok()) return result;  // ids out of range: nothing else can be evaluated safely
-  inv.push_back(check_jacobians(mesh));
+  result.certificates = certify_hexes(mesh);  // once: I-JAC and the quality summary of the report
+  inv.push_back(jacobian_report(mesh, result.certificates));
   progress.advance();
   inv.push_back(check_duplicate_vertices(mesh));
   progress.advance();

@@ -13,6 +13,7 @@
 #include "core/invariant_report.h"
 #include "core/surface.h"
 #include "input/load_input.h"
+#include "quality/jacobian.h"
 
 namespace hexref {
 
@@ -50,6 +51,7 @@ struct CheckMeshResult {
   double tolerance = 0;                 // the tolerance used
   double surface_tolerance = 0;         // the bound used from the surfaces to the interfaces
   double max_distance_mesh_to_surface = 0, max_distance_surface_to_mesh = 0;
+  HexCertificates certificates;         // I-JAC's, one per hex (empty when the ids were out of range)
   bool ok() const {  // no invariant fails (warnings fail only when strict)
     for (const auto& r : invariants)
       if (r.fails(strict)) return false;

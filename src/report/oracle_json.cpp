@@ -41,7 +41,10 @@ nlohmann::json check_json(const std::string& file, const HexMesh& mesh, const Ch
   j["warnings"] = result.warnings();
   j["domain"] = {{"box", {vec3_json(result.domain.lo), vec3_json(result.domain.hi)}},
                  {"checked_as_box", result.box_domain}};
-  const JacobianSummary q = summarize_jacobians(mesh);  // for benchmarks comparing meshers (tools/bench)
+  // For benchmarks comparing meshers (tools/bench); from I-JAC's certificates, each hex certified once.
+  const JacobianSummary q = result.certificates.validity.size() == mesh.hexes.size()
+                                ? summarize_jacobians(mesh, result.certificates)
+                                : summarize_jacobians(mesh);
   j["quality"] = {{"min_scaled_jacobian", q.min_scaled_jacobian}, {"mean_scaled_jacobian", q.mean_scaled_jacobian},
                   {"inverted", q.inverted}, {"validity", validity_json(q)}};
   if (with_surfaces)
