@@ -131,6 +131,10 @@ int cmd_mesh(const std::vector<std::string>& argv) {
               "%.4f, %lld inverted\n",
               result.mesh.hexes.size(), result.mesh.vertices.size(), result.mesh.hanging.size(), result.tolerance.levels,
               result.tolerance.rounded, result.min_scaled_jacobian, (long long)result.inverted);
+  if (const WorstHex& w = result.worst_hex; w.hex >= 0)
+    std::printf("hexref mesh: worst hex %lld (scaled Jacobian %.4f, region %d, level %d) at (%.6g, %.6g, %.6g); its corners: %s\n",
+                (long long)w.hex, w.scaled_jacobian, w.region, w.level, w.centre.x, w.centre.y, w.centre.z,
+                w.summary().c_str());
   if ((ok || args.has("--keep-invalid")) && !result.mesh.hanging.empty() && !hex_format_carries_hanging(hex_mesh_format(out)))
     std::printf("hexref mesh: %s cannot carry the constraints of its %zu hanging nodes; they are in %s, which solvers do not "
                 "read (.inp writes them as *EQUATION; --split uniform and --transitions templates have none)\n",

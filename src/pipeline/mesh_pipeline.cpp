@@ -453,8 +453,9 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
   if (curves.empty())
     for (const SurfaceObject& o : input.objects)
       curves.emplace_back(o.mesh, options.features.cos_sharp, 2 * result.tolerance.rounded);
-  result.crease_distance = measure_crease_distance(curves, m, interface_quads(m, result.parent_region),
-                                                   result.tolerance.rounded);
+  const InterfaceSet final_interfaces = interface_quads(m, result.parent_region);
+  result.crease_distance = measure_crease_distance(curves, m, final_interfaces, result.tolerance.rounded);
+  result.worst_hex = diagnose_worst_hex(m, input.domain, final_interfaces, tags);
   clock.lap("measurements");
   return result;
 }

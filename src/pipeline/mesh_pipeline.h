@@ -16,6 +16,7 @@
 #include "decimate/boundary_merge.h"
 #include "input/load_input.h"
 #include "features/crease_distance.h"
+#include "smooth/worst_hex.h"
 #include "features/feature_capture.h"
 #include "features/feature_detection.h"
 #include "invariants/mesh_invariants.h"
@@ -125,6 +126,7 @@ struct MeshResult {
   double max_distance_mesh_to_surface = 0;
   double max_distance_surface_to_mesh = 0;
   CreaseDistance crease_distance;  // the input's creases to the interface edges (features/crease_distance.h)
+  WorstHex worst_hex;              // the hex of the smallest scaled Jacobian and what holds its corners
   int64_t inverted = 0;
   double min_scaled_jacobian = 0;
   double mean_scaled_jacobian = 0;

@@ -32,6 +32,19 @@ nlohmann::json thin_parts_json(const ThinPartsResult& t, int64_t snaps) {
 }
 }  // namespace
 
+namespace {
+
+// The worst hex and what holds each corner (smooth/worst_hex.h): where a user looks first when the minimum is low.
+nlohmann::json worst_hex_json(const WorstHex& w) {
+  if (w.hex < 0) return nullptr;
+  nlohmann::json corners = nlohmann::json::array();
+  for (int k = 0; k < 8; ++k) corners.push_back({{"vertex", w.vertices[k]}, {"held_by", w.held_by[k]}});
+  return {{"hex", w.hex}, {"scaled_jacobian", w.scaled_jacobian}, {"region", w.region}, {"level", w.level},
+          {"centre", {w.centre.x, w.centre.y, w.centre.z}}, {"corners", corners}, {"summary", w.summary()}};
+}
+
+}  // namespace
+
 nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std::string>& read_notes,
                                 const MeshResult& result, const nlohmann::json& parameters) {
   nlohmann::json report;
@@ -100,7 +113,8 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
                                               ? nlohmann::json(result.quality.max_edge_ratio)
                                               : nlohmann::json("inf")},
                        {"scaled_jacobian_histogram", result.quality.histogram},
-                       {"scaled_jacobian_below_zero", result.quality.below_zero}};
+                       {"scaled_jacobian_below_zero", result.quality.below_zero},
+                       {"worst_hex", worst_hex_json(result.worst_hex)}};
   report["features"] = {{"vertices_sampled", result.features.vertices_sampled},
                         {"edge_vertices", result.features.edge_vertices},
                         {"corner_vertices", result.features.corner_vertices},
