@@ -131,6 +131,9 @@ FaceTable::Pairing FaceTable::pairing(const HexMesh& mesh, const Entry& a, const
 
 std::string FaceTable::shared_face_problem(const HexMesh& mesh, const Group& g) const {
   const Entry& first = entries_[g.begin];
+  // The common case (a conforming interior face) decides on ids alone: no text is made for it.
+  const Pairing two = g.size() == 2 ? pairing(mesh, first, entries_[g.begin + 1]) : Pairing::Crossed;
+  if (g.size() == 2 && two == Pairing::Opposite) return {};
   const auto ids = [](const std::array<uint32_t, 4>& c) {
     return "(" + std::to_string(c[0]) + " " + std::to_string(c[1]) + " " + std::to_string(c[2]) + " " +
            std::to_string(c[3]) + ")";
@@ -139,12 +142,9 @@ std::string FaceTable::shared_face_problem(const HexMesh& mesh, const Group& g) 
   if (g.size() == 2) {
     const Entry& second = entries_[g.begin + 1];
     const std::string hexes = " is used by hexes " + std::to_string(first.hex()) + " and " + std::to_string(second.hex());
-    switch (pairing(mesh, first, second)) {
-      case Pairing::Opposite: return {};
-      case Pairing::Same: return face + hexes + " in the same cyclic order: a fold (both hexes lie on one side of it)";
-      case Pairing::Crossed: return face + hexes + " with different edges (hex " + std::to_string(second.hex()) +
-                                    " has " + ids(cyclic(mesh, second)) + ")";
-    }
+    if (two == Pairing::Same) return face + hexes + " in the same cyclic order: a fold (both hexes lie on one side of it)";
+    return face + hexes + " with different edges (hex " + std::to_string(second.hex()) + " has " +
+           ids(cyclic(mesh, second)) + ")";
   }
   std::string out = face + " is used by " + std::to_string(g.size()) + " hexes:";
   for (uint32_t i = g.begin; i < g.end && i < g.begin + 8; ++i) out += " " + std::to_string(entries_[i].hex());
