@@ -126,8 +126,8 @@ HexMesh read_hex_mesh(const std::string& path) {
     throw Error(ErrorKind::UnsupportedFormat,
                 "cannot read " + path + ": unknown extension (use " + hex_mesh_extensions() + ")", path);
   if (format == "exo") return read_hex_mesh_from_bytes("", path);  // the same refusal, before opening the file
-  const std::string data = read_whole_file(path);
-  HexMesh mesh = read_hex_mesh_from_bytes(data, path);
+  const MappedFile file(path);
+  HexMesh mesh = read_hex_mesh_from_bytes(file.bytes(), path);
   if (format != "hex" && exists(hanging_sidecar_path(path))) {
     read_sidecar(hanging_sidecar_path(path), mesh);
     detail::check_read(mesh, path);
