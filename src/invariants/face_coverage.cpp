@@ -14,9 +14,14 @@ using FaceKey = std::array<uint32_t, 4>;
 struct Constraints {
   std::vector<std::pair<std::pair<uint32_t, uint32_t>, uint32_t>> edge_node;
   std::vector<std::pair<FaceKey, uint32_t>> face_node;
+  std::vector<char> master;  // per vertex id: a master of some declared node
 
   explicit Constraints(const HexMesh& mesh) {
     for (const HangingNode& h : mesh.hanging) {
+      for (int i = 0; i < h.kind && i < 4; ++i) {
+        if (h.masters[i] >= master.size()) master.resize(size_t(h.masters[i]) + 1, 0);
+        master[h.masters[i]] = 1;
+      }
       if (h.kind == 2) edge_node.push_back({edge_key(h.masters[0], h.masters[1]), h.vertex});
       if (h.kind == 4) {
         FaceKey k{h.masters[0], h.masters[1], h.masters[2], h.masters[3]};
@@ -38,6 +43,13 @@ struct Constraints {
   }
   bool edge(uint32_t a, uint32_t b, uint32_t& out) const { return lookup(edge_node, edge_key(a, b), out); }
   bool centre(const FaceKey& sorted, uint32_t& out) const { return lookup(face_node, sorted, out); }
+  // Both covers need a declared node on the face's edges or centre, so all 4 corners are masters: most
+  // boundary faces are refused here without a search.
+  bool may_cover(const std::array<uint32_t, 4>& corners) const {
+    for (uint32_t v : corners)
+      if (v >= master.size() || !master[v]) return false;
+    return true;
+  }
 };
 
 // The entry of the face with these 4 ids when exactly one hex uses it.
@@ -102,9 +114,8 @@ std::vector<uint32_t> open_faces(const HexMesh& mesh, const FaceTable& faces) {
     for (int i = 0; i < c.count; ++i) in_cover[c.fine[i]] = 1;
   }
   std::vector<uint32_t> out;
-  faces.for_each_group([&](const FaceTable::Group& g) {
-    if (g.size() == 1 && !in_cover[g.begin]) out.push_back(g.begin);
-  });
+  for (uint32_t entry : faces.single_entries())
+    if (!in_cover[entry]) out.push_back(entry);
   return out;
 }
 
@@ -112,14 +123,16 @@ std::vector<FaceCover> covered_faces(const HexMesh& mesh, const FaceTable& faces
   std::vector<FaceCover> covers;
   if (mesh.hanging.empty()) return covers;
   const Constraints constraints(mesh);
-  faces.for_each_group([&](const FaceTable::Group& g) {
-    if (g.size() != 1) return;
-    const std::array<uint32_t, 4> cyc = FaceTable::cyclic(mesh, faces.entries()[g.begin]);
+  for (uint32_t entry : faces.single_entries()) {
+    const std::array<uint32_t, 4> cyc = FaceTable::cyclic(mesh, faces.entries()[entry]);
+    if (!constraints.may_cover(cyc)) continue;
+    FaceKey key = cyc;
+    std::sort(key.begin(), key.end());
     FaceCover cover;
-    cover.coarse = g.begin;
-    if (cover_four(constraints, faces, faces.key(g), cyc, cover) || cover_two(constraints, faces, cyc, cover))
+    cover.coarse = entry;
+    if (cover_four(constraints, faces, key, cyc, cover) || cover_two(constraints, faces, cyc, cover))
       covers.push_back(cover);
-  });
+  }
   return covers;
 }
 

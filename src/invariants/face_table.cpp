@@ -93,6 +93,9 @@ FaceTable::FaceTable(const HexMesh& mesh, Faces which) {
     for (size_t b = r.begin(); b != r.end(); ++b)
       std::sort(entries_.begin() + offsets_[b], entries_.begin() + offsets_[b + 1], rest_less);
   });
+  for_each_group([&](const Group& g) {
+    if (g.size() == 1) singles_.push_back(g.begin);
+  });
 }
 
 size_t FaceTable::bucket_of(uint32_t v) const {

@@ -59,6 +59,9 @@ class FaceTable {
         i = j;
       }
   }
+  // The entries of the groups of one entry (faces used by one hex: the boundary and the coarse and finer faces
+  // around hanging nodes), in group order, so that their readers need not walk every group.
+  const std::vector<uint32_t>& single_entries() const { return singles_; }
   // The group of a sorted key; size() == 0 when absent.
   Group find(const Key& key) const;
   // The face's vertex ids in kHexFaces order (cyclic, seen from outside its hex).
@@ -82,6 +85,7 @@ class FaceTable {
   std::vector<uint32_t> ids_;
   std::vector<uint32_t> offsets_;  // bucket b holds entries [offsets_[b], offsets_[b + 1])
   std::vector<Entry> entries_;
+  std::vector<uint32_t> singles_;
 };
 
 }  // namespace hexref
