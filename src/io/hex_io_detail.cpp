@@ -145,7 +145,35 @@ void Cursor::expect(std::string_view keyword) {
   }
 }
 
+// The fast paths below parse the number in place and accept it only when it ends the token (whitespace or the
+// end follows) and is acceptable; anything else goes the general way, which makes the same decision and names it.
+// A leading '+' (from_chars refuses it) takes the general way too.
+bool Cursor::number_in_place(int64_t& out) {
+  skip_space();
+  if (pos_ >= end_ || data_[pos_] == '+') return false;
+  const char* end = data_.data() + end_;
+  const auto r = std::from_chars(data_.data() + pos_, end, out);
+  if (r.ec != std::errc() || (r.ptr != end && !is_space(*r.ptr))) return false;
+  pos_ = static_cast<size_t>(r.ptr - data_.data());
+  return true;
+}
+
+bool Cursor::number_in_place(double& out) {
+  skip_space();
+  if (pos_ >= end_ || data_[pos_] == '+') return false;
+  const char* end = data_.data() + end_;
+  const auto r = std::from_chars(data_.data() + pos_, end, out, std::chars_format::general);
+  if (r.ec != std::errc() || (r.ptr != end && !is_space(*r.ptr)) || !std::isfinite(out)) return false;
+  pos_ = static_cast<size_t>(r.ptr - data_.data());
+  return true;
+}
+
 int64_t Cursor::integer(std::string_view what, int64_t lo, int64_t hi) {
+  const size_t start = pos_;
+  if (int64_t v; number_in_place(v)) {
+    if (v >= lo && v <= hi) return v;
+    pos_ = start;
+  }
   std::string_view t = token(what);
   int64_t v = 0;
   if (!parse_int(t, v)) {
@@ -161,6 +189,9 @@ int64_t Cursor::integer(std::string_view what, int64_t lo, int64_t hi) {
 }
 
 double Cursor::real(std::string_view what, int64_t element) {
+  const size_t start = pos_;
+  if (double v; number_in_place(v)) return v;
+  pos_ = start;
   std::string_view t = token(what);
   double v = 0;
   const bool ok = parse_double(t, v);

@@ -96,6 +96,10 @@ class Cursor {
 
  private:
   void skip_space();
+  // The next token as a number without copying it; false (position unchanged but for whitespace) when the
+  // general path must decide.
+  bool number_in_place(int64_t& out);
+  bool number_in_place(double& out);
   const std::string& file_;
   std::string_view data_;
   size_t pos_, end_;
