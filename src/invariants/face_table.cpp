@@ -10,11 +10,20 @@
 namespace hexref {
 
 namespace {
+// A 5-comparator sorting network: branch-free on 4 ids (std::sort's loop dominated the table's build).
 FaceTable::Key sorted_face(const Hex& h, int f) {
   FaceTable::Key k;
   for (int i = 0; i < 4; ++i) k[i] = h[kHexFaces[f][i]];
-  std::sort(k.begin(), k.end());
+  auto order = [&](int i, int j) {
+    const uint32_t lo = std::min(k[i], k[j]), hi = std::max(k[i], k[j]);
+    k[i] = lo, k[j] = hi;
+  };
+  order(0, 1), order(2, 3), order(0, 2), order(1, 3), order(1, 2);
   return k;
+}
+uint32_t smallest_id(const Hex& h, int f) {
+  const auto& c = kHexFaces[f];
+  return std::min(std::min(h[c[0]], h[c[1]]), std::min(h[c[2]], h[c[3]]));
 }
 bool rest_less(const FaceTable::Entry& a, const FaceTable::Entry& b) {
   if (a.rest[0] != b.rest[0]) return a.rest[0] < b.rest[0];
@@ -59,16 +68,17 @@ FaceTable::FaceTable(const HexMesh& mesh, Faces which) {
       if (!mixed[h[kHexFaces[f][i]]]) return false;
     return true;
   };
-  size_t faces = 0;
-  for (const Hex& h : mesh.hexes)
-    for (int f = 0; f < 6; ++f) faces += kept(h, f);
+  size_t faces = mixed.empty() ? mesh.hexes.size() * 6 : 0;
+  if (!mixed.empty())
+    for (const Hex& h : mesh.hexes)
+      for (int f = 0; f < 6; ++f) faces += kept(h, f);
   // Minimum ids per face, to bucket; sparse ids get a dense rank (order-preserving) instead of id buckets.
   size_t buckets = mesh.hexes.empty() ? 0 : size_t(max_id) + 1;
   if (buckets > 4 * (faces + mesh.vertices.size()) + 1024) {
     ids_.reserve(faces);
     for (const Hex& h : mesh.hexes)
       for (int f = 0; f < 6; ++f)
-        if (kept(h, f)) ids_.push_back(sorted_face(h, f)[0]);
+        if (kept(h, f)) ids_.push_back(smallest_id(h, f));
     std::sort(ids_.begin(), ids_.end());
     ids_.erase(std::unique(ids_.begin(), ids_.end()), ids_.end());
     ids_.shrink_to_fit();
@@ -77,7 +87,7 @@ FaceTable::FaceTable(const HexMesh& mesh, Faces which) {
   offsets_.assign(buckets + 1, 0);
   for (const Hex& h : mesh.hexes)
     for (int f = 0; f < 6; ++f)
-      if (kept(h, f)) ++offsets_[bucket_of(sorted_face(h, f)[0]) + 1];
+      if (kept(h, f)) ++offsets_[bucket_of(smallest_id(h, f)) + 1];
   for (size_t b = 0; b < buckets; ++b) offsets_[b + 1] += offsets_[b];
   entries_.resize(faces);
   {
