@@ -1,7 +1,8 @@
 #include "core/parallel.h"
 
 #include <algorithm>
-#include <numeric>
+#include <cstdint>
+#include <cstring>
 #include <set>
 #include <string>
 
@@ -49,6 +50,43 @@ std::string certificate_text(const HexMesh& mesh, size_t e) {
   return hex + "valid";
 }
 
+// A position's hash; equal positions (as doubles: -0 == +0) hash equal.
+uint64_t position_hash(const Vec3& p) {
+  uint64_t h = 0x9e3779b97f4a7c15ull;
+  for (int i = 0; i < 3; ++i) {
+    const double c = p[i] + 0.0;  // -0 becomes +0
+    uint64_t bits;
+    std::memcpy(&bits, &c, sizeof bits);
+    h = (h ^ bits) * 0xff51afd7ed558ccdull;
+    h ^= h >> 32;
+  }
+  return h;
+}
+
+// The vertices that share their position with another, ascending: an open-addressing table of one slot per
+// distinct position seen (one pass, no sort of all vertices).
+std::vector<uint32_t> vertices_with_twins(const std::vector<Vec3>& vertices) {
+  size_t capacity = 16;
+  while (capacity < 2 * vertices.size()) capacity *= 2;
+  std::vector<uint32_t> slot(capacity, UINT32_MAX);
+  std::vector<char> twin(vertices.size(), 0);
+  for (size_t v = 0; v < vertices.size(); ++v)
+    for (size_t s = position_hash(vertices[v]) & (capacity - 1);; s = (s + 1) & (capacity - 1)) {
+      if (slot[s] == UINT32_MAX) {
+        slot[s] = static_cast<uint32_t>(v);
+        break;
+      }
+      if (vertices[slot[s]] == vertices[v]) {
+        twin[slot[s]] = twin[v] = 1;
+        break;
+      }
+    }
+  std::vector<uint32_t> out;
+  for (size_t v = 0; v < vertices.size(); ++v)
+    if (twin[v]) out.push_back(static_cast<uint32_t>(v));
+  return out;
+}
+
 }  // namespace
 
 InvariantReport jacobian_report(const HexMesh& mesh, const HexCertificates& certificates) {
@@ -82,12 +120,13 @@ InvariantReport check_hex_vertices(const HexMesh& mesh) {
 
 InvariantReport check_duplicate_vertices(const HexMesh& mesh) {
   InvariantReport r{"I-DUP", "no two vertices have identical coordinates", 0, 0, {}};
-  std::vector<uint32_t> order(mesh.vertices.size());
-  std::iota(order.begin(), order.end(), 0);
+  // Only vertices with a twin can be reported; sorted as all vertices would be, equal positions stay adjacent
+  // and in the same order, so the violations are those of a sort of every vertex.
+  std::vector<uint32_t> order = vertices_with_twins(mesh.vertices);
   std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
     return lex_less(mesh.vertices[a], mesh.vertices[b]) || (mesh.vertices[a] == mesh.vertices[b] && a < b);
   });
-  r.checked = static_cast<int64_t>(order.size());
+  r.checked = static_cast<int64_t>(mesh.vertices.size());
   for (size_t i = 1; i < order.size(); ++i)
     if (mesh.vertices[order[i]] == mesh.vertices[order[i - 1]])
       r.add_violation(order[i], "vertices " + std::to_string(order[i - 1]) + " and " + std::to_string(order[i]) + " at " +
