@@ -15,9 +15,9 @@ namespace hexref {
 namespace {
 
 // The boundary faces (used by one hex, outside hanging-node covers), each in its hex's outward orientation.
-std::vector<std::array<uint32_t, 4>> boundary_faces(const HexMesh& mesh, const FaceTable& faces) {
+std::vector<std::array<uint32_t, 4>> boundary_faces(const HexMesh& mesh, const MeshFaces& faces) {
   std::vector<std::array<uint32_t, 4>> out;
-  for (uint32_t entry : open_faces(mesh, faces)) out.push_back(FaceTable::cyclic(mesh, faces.entries()[entry]));
+  for (uint32_t entry : faces.open) out.push_back(FaceTable::cyclic(mesh, faces.table.entries()[entry]));
   return out;
 }
 
@@ -55,9 +55,10 @@ void find_t_junctions(const HexMesh& mesh, const std::vector<std::pair<uint32_t,
 
 }  // namespace
 
-InvariantReport check_closed_boundary(const HexMesh& mesh) { return check_closed_boundary(mesh, FaceTable(mesh)); }
+InvariantReport check_closed_boundary(const HexMesh& mesh) { return check_closed_boundary(mesh, MeshFaces(mesh)); }
 
-InvariantReport check_closed_boundary(const HexMesh& mesh, const FaceTable& faces) {
+InvariantReport check_closed_boundary(const HexMesh& mesh, const MeshFaces& mesh_faces) {
+  const FaceTable& faces = mesh_faces.table;
   InvariantReport r{"I-CONF", "every face is shared by at most two hexes, on opposite sides, and the faces used once form a closed, consistently oriented quad surface without T-junctions", 0, 0, {}};
   faces.for_each_group([&](const FaceTable::Group& g) {
     ++r.checked;
@@ -67,7 +68,7 @@ InvariantReport check_closed_boundary(const HexMesh& mesh, const FaceTable& face
   });
   // Closed and oriented: every directed boundary edge appears once, and its reverse once.
   std::vector<std::pair<uint32_t, uint32_t>> directed;
-  for (const auto& q : boundary_faces(mesh, faces))
+  for (const auto& q : boundary_faces(mesh, mesh_faces))
     for (int i = 0; i < 4; ++i) directed.push_back({q[i], q[(i + 1) % 4]});
   std::sort(directed.begin(), directed.end());
   auto count = [&](std::pair<uint32_t, uint32_t> e) {
@@ -85,7 +86,7 @@ InvariantReport check_closed_boundary(const HexMesh& mesh, const FaceTable& face
   return r;
 }
 
-double enclosed_volume(const HexMesh& mesh, const FaceTable& faces) {
+double enclosed_volume(const HexMesh& mesh, const MeshFaces& faces) {
   const auto boundary = boundary_faces(mesh, faces);
   // (1/3) of the flux of x through the bilinear boundary faces: exact with 2x2 Gauss points (degree <= 2).
   static const double g[2] = {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)};
@@ -103,10 +104,10 @@ double enclosed_volume(const HexMesh& mesh, const FaceTable& faces) {
 }
 
 InvariantReport check_volume_enclosed(const HexMesh& mesh, double relative_tolerance) {
-  return check_volume_enclosed(mesh, FaceTable(mesh), relative_tolerance);
+  return check_volume_enclosed(mesh, MeshFaces(mesh), relative_tolerance);
 }
 
-InvariantReport check_volume_enclosed(const HexMesh& mesh, const FaceTable& faces, double relative_tolerance) {
+InvariantReport check_volume_enclosed(const HexMesh& mesh, const MeshFaces& faces, double relative_tolerance) {
   InvariantReport r{"I-VOL", "hex volumes sum to the volume enclosed by the mesh's boundary", 0, 0, {}};
   double sum = 0;
   for (const Hex& h : mesh.hexes) sum += hex_volume(mesh.vertices, h);

@@ -93,7 +93,7 @@ InvariantReport check_region_sides(const HexMesh& mesh, const SurfaceIndex& inde
 // (other meshers' output). Returns whether the mesh was checked as a mesh of the box.
 bool check_domain(const HexMesh& mesh, const CheckMeshOptions& options, CheckMeshResult& result) {
   auto& inv = result.invariants;
-  const FaceTable faces(mesh);
+  const MeshFaces faces(mesh);
   const BoxBoundary boundary = box_boundary(mesh, faces, result.domain);
   const bool box_domain = options.domain || !mesh.hanging.empty() || boundary.covered || boundary.off_box.empty();
   if (!box_domain) {

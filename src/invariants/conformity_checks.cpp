@@ -72,13 +72,14 @@ std::string ids_text(const std::array<uint32_t, 4>& c) {
 }  // namespace
 
 InvariantReport check_conformity(const HexMesh& mesh, const Box3& domain, OffBoxFaces off_box) {
-  return check_conformity(mesh, FaceTable(mesh), domain, off_box);
+  return check_conformity(mesh, MeshFaces(mesh), domain, off_box);
 }
 
-InvariantReport check_conformity(const HexMesh& mesh, const FaceTable& faces, const Box3& domain, OffBoxFaces off_box) {
+InvariantReport check_conformity(const HexMesh& mesh, const MeshFaces& mesh_faces, const Box3& domain, OffBoxFaces off_box) {
+  const FaceTable& faces = mesh_faces.table;
   InvariantReport r{"I-CONF", "faces are shared by two hexes on opposite sides, lie on the domain box, or are covered through hanging nodes", 0, 0, {}};
   std::vector<bool> covered(faces.entries().size(), false);  // by the first entry of a group
-  for (const FaceCover& c : covered_faces(mesh, faces)) {
+  for (const FaceCover& c : mesh_faces.covers) {
     covered[c.coarse] = true;
     for (int i = 0; i < c.count; ++i) covered[c.fine[i]] = true;
   }
@@ -100,16 +101,16 @@ InvariantReport check_conformity(const HexMesh& mesh, const FaceTable& faces, co
 
 BoxBoundary box_boundary(const HexMesh& mesh, const Box3& box) {
   if (!ids_in_range(mesh) || mesh.hexes.empty()) return {};
-  return box_boundary(mesh, FaceTable(mesh), box);
+  return box_boundary(mesh, MeshFaces(mesh), box);
 }
 
-BoxBoundary box_boundary(const HexMesh& mesh, const FaceTable& faces, const Box3& box) {
+BoxBoundary box_boundary(const HexMesh& mesh, const MeshFaces& faces, const Box3& box) {
   BoxBoundary out;
   if (!ids_in_range(mesh) || mesh.hexes.empty()) return out;
   const HangingEdges hanging(mesh);
   std::array<std::vector<Edge>, 6> pieces;  // per box plane, the edge pieces of the faces in it
-  for (uint32_t entry : open_faces(mesh, faces)) {
-    const FaceTable::Entry& e = faces.entries()[entry];
+  for (uint32_t entry : faces.open) {
+    const FaceTable::Entry& e = faces.table.entries()[entry];
     const auto c = FaceTable::cyclic(mesh, e);
     const int plane = box_plane_of(mesh, c, box);
     if (plane < 0) {

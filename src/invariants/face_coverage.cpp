@@ -107,9 +107,11 @@ void HangingEdges::split(uint32_t a, uint32_t b, std::vector<std::pair<uint32_t,
   }
 }
 
-std::vector<uint32_t> open_faces(const HexMesh& mesh, const FaceTable& faces) {
+namespace {
+
+std::vector<uint32_t> open_faces_given(const FaceTable& faces, const std::vector<FaceCover>& covers) {
   std::vector<char> in_cover(faces.entries().size(), 0);
-  for (const FaceCover& c : covered_faces(mesh, faces)) {
+  for (const FaceCover& c : covers) {
     in_cover[c.coarse] = 1;
     for (int i = 0; i < c.count; ++i) in_cover[c.fine[i]] = 1;
   }
@@ -118,6 +120,15 @@ std::vector<uint32_t> open_faces(const HexMesh& mesh, const FaceTable& faces) {
     if (!in_cover[entry]) out.push_back(entry);
   return out;
 }
+
+}  // namespace
+
+std::vector<uint32_t> open_faces(const HexMesh& mesh, const FaceTable& faces) {
+  return open_faces_given(faces, covered_faces(mesh, faces));
+}
+
+MeshFaces::MeshFaces(const HexMesh& mesh)
+    : table(mesh), covers(covered_faces(mesh, table)), open(open_faces_given(table, covers)) {}
 
 std::vector<FaceCover> covered_faces(const HexMesh& mesh, const FaceTable& faces) {
   std::vector<FaceCover> covers;

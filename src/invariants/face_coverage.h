@@ -31,6 +31,15 @@ std::vector<FaceCover> covered_faces(const HexMesh& mesh, const FaceTable& faces
 // indices in the table's group order.
 std::vector<uint32_t> open_faces(const HexMesh& mesh, const FaceTable& faces);
 
+// A mesh's face table with its covers and open faces, made once for the checks that read them all (`hexref
+// check`: I-CONF, the box boundary, I-VOL), so that no check repeats the search for covers.
+struct MeshFaces {
+  explicit MeshFaces(const HexMesh& mesh);
+  FaceTable table;
+  std::vector<FaceCover> covers;  // covered_faces(mesh, table)
+  std::vector<uint32_t> open;     // open_faces(mesh, table)
+};
+
 // The edge a-b cut at its declared hanging midpoints, recursively (a coarse edge beside finer faces): appends
 // the pieces to `out` as (min id, max id) pairs. Without hanging nodes, the edge itself.
 class HangingEdges {

@@ -14,7 +14,7 @@
 
 namespace hexref {
 
-class FaceTable;  // invariants/face_table.h
+struct MeshFaces;  // invariants/face_coverage.h: the face table, its covers and open faces
 
 // I-JAC: every hex is certified valid, det J > 0 on the whole element (exact/hex_validity.h), not only at its
 // 8 corners; a violation names the hex, whether a corner or an interior point failed, and the witness.
@@ -31,9 +31,9 @@ InvariantReport check_unreferenced_vertices(const HexMesh& mesh); // I-UNREF: ev
 // lie in no face of the box are left to I-CAVITY (check_cavities). Combinatorial; box planes: exact comparison.
 enum class OffBoxFaces { Fail, AreCavities };
 InvariantReport check_conformity(const HexMesh& mesh, const Box3& domain, OffBoxFaces off_box = OffBoxFaces::Fail);
-// The same on the mesh's face table (FaceTable(mesh), invariants/face_table.h), built once by a caller that runs
-// several of these checks (`hexref check`).
-InvariantReport check_conformity(const HexMesh& mesh, const FaceTable& faces, const Box3& domain, OffBoxFaces off_box);
+// The same on the mesh's faces (MeshFaces(mesh)), built once by a caller that runs several of these checks
+// (`hexref check`).
+InvariantReport check_conformity(const HexMesh& mesh, const MeshFaces& faces, const Box3& domain, OffBoxFaces off_box);
 
 // The mesh's boundary (faces used once, outside hanging-node covers) against a domain box. `covered`: the
 // boundary faces in each of the box's 6 faces tile it (their edge pieces, cut at hanging midpoints, are used
@@ -45,7 +45,7 @@ struct BoxBoundary {
   std::vector<std::pair<std::array<uint32_t, 4>, uint64_t>> off_box;
 };
 BoxBoundary box_boundary(const HexMesh& mesh, const Box3& box);
-BoxBoundary box_boundary(const HexMesh& mesh, const FaceTable& faces, const Box3& box);
+BoxBoundary box_boundary(const HexMesh& mesh, const MeshFaces& faces, const Box3& box);
 // I-CAVITY: no off-box face; one violation per cavity (off-box faces joined through edges) naming its
 // faces, the hexes around it and its centre.
 InvariantReport check_cavities(const HexMesh& mesh, const BoxBoundary& boundary);
@@ -60,9 +60,9 @@ InvariantReport check_hanging_nodes(const HexMesh& mesh, double relative_toleran
 // considered here).
 bool boundary_on_box(const HexMesh& mesh, const Box3& box);  // every boundary face lies in a face of the box
 InvariantReport check_closed_boundary(const HexMesh& mesh);
-InvariantReport check_closed_boundary(const HexMesh& mesh, const FaceTable& faces);
+InvariantReport check_closed_boundary(const HexMesh& mesh, const MeshFaces& faces);
 InvariantReport check_volume_enclosed(const HexMesh& mesh, double relative_tolerance);
-InvariantReport check_volume_enclosed(const HexMesh& mesh, const FaceTable& faces, double relative_tolerance);
+InvariantReport check_volume_enclosed(const HexMesh& mesh, const MeshFaces& faces, double relative_tolerance);
 
 struct InterfaceTopology {
   int object = 0;  // 0-based
