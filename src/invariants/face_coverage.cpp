@@ -16,13 +16,15 @@ struct Constraints {
   std::vector<std::pair<FaceKey, uint32_t>> face_node;
   std::vector<char> master;  // per vertex id: a master of some declared node
 
-  explicit Constraints(const HexMesh& mesh) {
+  // Edge nodes only (HangingEdges), or faces and masters too (covers).
+  explicit Constraints(const HexMesh& mesh, bool edges_only = false) {
     for (const HangingNode& h : mesh.hanging) {
+      if (h.kind == 2) edge_node.push_back({edge_key(h.masters[0], h.masters[1]), h.vertex});
+      if (edges_only) continue;
       for (int i = 0; i < h.kind && i < 4; ++i) {
         if (h.masters[i] >= master.size()) master.resize(size_t(h.masters[i]) + 1, 0);
         master[h.masters[i]] = 1;
       }
-      if (h.kind == 2) edge_node.push_back({edge_key(h.masters[0], h.masters[1]), h.vertex});
       if (h.kind == 4) {
         FaceKey k{h.masters[0], h.masters[1], h.masters[2], h.masters[3]};
         std::sort(k.begin(), k.end());
@@ -89,7 +91,7 @@ bool cover_two(const Constraints& c, const FaceTable& faces, const std::array<ui
 
 }  // namespace
 
-HangingEdges::HangingEdges(const HexMesh& mesh) { midpoint_ = Constraints(mesh).edge_node; }
+HangingEdges::HangingEdges(const HexMesh& mesh) { midpoint_ = std::move(Constraints(mesh, true).edge_node); }
 
 void HangingEdges::split(uint32_t a, uint32_t b, std::vector<std::pair<uint32_t, uint32_t>>& out) const {
   // Iterative, with a bound: a cyclic set of declarations (bad input) must not recurse without end.

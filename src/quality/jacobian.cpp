@@ -68,54 +68,104 @@ constexpr auto kFrameEdges = frame_edges();
 
 // Each edge vector and length is computed once (12 square roots for the corners, not 24). Bitwise the same as
 // building every frame from the corners: a - b is exactly -(b - a), and a vector and its negation have the same norm.
-double scaled_jacobian(const HexPoints& x) {
+namespace {
+
+struct HexEdges {
   std::array<Vec3, 12> edge;
   std::array<double, 12> length;
+};
+HexEdges hex_edges(const HexPoints& x) {
+  HexEdges h;
   for (int i = 0; i < 12; ++i) {
-    edge[i] = x[kHexEdges[i][1]] - x[kHexEdges[i][0]];
-    length[i] = norm(edge[i]);
+    h.edge[i] = x[kHexEdges[i][1]] - x[kHexEdges[i][0]];
+    h.length[i] = norm(h.edge[i]);
   }
+  return h;
+}
+// Corner c's frame (x[n] - x[c] for its neighbours n) and the product of its 3 lengths.
+std::array<Vec3, 3> corner_frame(const HexEdges& h, int c, double& lengths) {
+  std::array<Vec3, 3> e;
+  for (int k = 0; k < 3; ++k) {
+    const FrameEdge& f = kFrameEdges[c][k];
+    e[k] = f.forward ? h.edge[f.edge] : Vec3{-h.edge[f.edge].x, -h.edge[f.edge].y, -h.edge[f.edge].z};
+    lengths = k == 0 ? h.length[f.edge] : lengths * h.length[f.edge];
+  }
+  return e;
+}
+double determinant(const std::array<Vec3, 3>& e) { return dot(e[0], cross(e[1], e[2])); }
+// ||J||_F ||J^-1||_F / 3 of a frame with det > 0: ||J^-1||_F = ||adj J||_F / det, the adjugate's rows being the
+// pairwise cross products.
+double frame_condition(const std::array<Vec3, 3>& e, double det) {
+  const double jf2 = dot(e[0], e[0]) + dot(e[1], e[1]) + dot(e[2], e[2]);
+  const Vec3 c1 = cross(e[1], e[2]), c2 = cross(e[2], e[0]), c3 = cross(e[0], e[1]);
+  const double af2 = dot(c1, c1) + dot(c2, c2) + dot(c3, c3);
+  return std::sqrt(jf2 * af2) / det / 3;
+}
+double longest_over_shortest(const std::array<double, 12>& length) {
+  double lo = INFINITY, hi = 0;
+  for (double l : length) {
+    lo = std::min(lo, l);
+    hi = std::max(hi, l);
+  }
+  return lo > 0 ? hi / lo : INFINITY;
+}
+
+}  // namespace
+
+double scaled_jacobian(const HexPoints& x) {
+  const HexEdges h = hex_edges(x);
   double best = 1;
   for (int c = 0; c < 8; ++c) {
-    Vec3 e[3];
     double l = 1;
-    for (int k = 0; k < 3; ++k) {
-      const FrameEdge& f = kFrameEdges[c][k];
-      e[k] = f.forward ? edge[f.edge] : Vec3{-edge[f.edge].x, -edge[f.edge].y, -edge[f.edge].z};
-      l = k == 0 ? length[f.edge] : l * length[f.edge];
-    }
+    const auto e = corner_frame(h, c, l);
     if (!(l > 0)) return -1;  // a collapsed edge: degenerate
-    best = std::min(best, dot(e[0], cross(e[1], e[2])) / l);
+    best = std::min(best, determinant(e) / l);
   }
   const auto centre = sample_frames_centre(x);
   const double l = norm(centre[0]) * norm(centre[1]) * norm(centre[2]);
   if (!(l > 0)) return -1;  // a collapsed axis: degenerate
-  best = std::min(best, dot(centre[0], cross(centre[1], centre[2])) / l);
+  best = std::min(best, determinant(centre) / l);
   return std::max(best, -1.0);
 }
 
 double condition_number(const HexPoints& x) {
   double worst = 1;
   for (const auto& e : sample_frames(x)) {
-    const double det = dot(e[0], cross(e[1], e[2]));
+    const double det = determinant(e);
     if (!(det > 0)) return INFINITY;
-    // ||J^-1||_F = ||adj J||_F / det, the adjugate's rows being the pairwise cross products.
-    const double jf2 = dot(e[0], e[0]) + dot(e[1], e[1]) + dot(e[2], e[2]);
-    const Vec3 c1 = cross(e[1], e[2]), c2 = cross(e[2], e[0]), c3 = cross(e[0], e[1]);
-    const double af2 = dot(c1, c1) + dot(c2, c2) + dot(c3, c3);
-    worst = std::max(worst, std::sqrt(jf2 * af2) / det / 3);
+    worst = std::max(worst, frame_condition(e, det));
   }
   return worst;
 }
 
 double edge_ratio(const HexPoints& x) {
-  double lo = INFINITY, hi = 0;
-  for (const auto& e : kHexEdges) {
-    const double l = norm(x[e[1]] - x[e[0]]);
-    lo = std::min(lo, l);
-    hi = std::max(hi, l);
+  std::array<double, 12> length;
+  for (int i = 0; i < 12; ++i) length[i] = norm(x[kHexEdges[i][1]] - x[kHexEdges[i][0]]);
+  return longest_over_shortest(length);
+}
+
+// The three above on shared edges and frames, each sample's steps in the same order: bitwise their values.
+HexShape hex_shape(const HexPoints& x) {
+  const HexEdges h = hex_edges(x);
+  HexShape s{1, 1, longest_over_shortest(h.length)};
+  bool collapsed = false, inverted = false;  // scaled Jacobian -1, condition +infinity
+  auto sample = [&](const std::array<Vec3, 3>& e, double lengths) {
+    const double det = determinant(e);
+    if (!(lengths > 0)) collapsed = true;
+    if (!collapsed) s.scaled_jacobian = std::min(s.scaled_jacobian, det / lengths);
+    if (!(det > 0)) inverted = true;
+    if (!inverted) s.condition = std::max(s.condition, frame_condition(e, det));
+  };
+  for (int c = 0; c < 8; ++c) {
+    double l = 1;
+    const auto e = corner_frame(h, c, l);
+    sample(e, l);
   }
-  return lo > 0 ? hi / lo : INFINITY;
+  const auto centre = sample_frames_centre(x);
+  sample(centre, norm(centre[0]) * norm(centre[1]) * norm(centre[2]));
+  s.scaled_jacobian = collapsed ? -1 : std::max(s.scaled_jacobian, -1.0);
+  if (inverted) s.condition = INFINITY;
+  return s;
 }
 
 bool corners_positive_exact(const HexPoints& x) {
@@ -164,10 +214,8 @@ JacobianSummary summarize_jacobians(const HexMesh& mesh, const HexCertificates& 
   std::vector<double> sj(n), cond(n), ratio(n);
   parallel_for(size_t(0), n, [&](size_t e) {
     if (certificates.validity[e] == kMissingVertex) { sj[e] = -1, cond[e] = ratio[e] = INFINITY; return; }
-    const HexPoints x = hex_points(mesh, e);
-    sj[e] = scaled_jacobian(x);
-    cond[e] = condition_number(x);
-    ratio[e] = edge_ratio(x);
+    const HexShape shape = hex_shape(hex_points(mesh, e));
+    sj[e] = shape.scaled_jacobian, cond[e] = shape.condition, ratio[e] = shape.edge_ratio;
   });
   JacobianSummary s;
   double sum = 0;  // summed in index order: deterministic for any thread count

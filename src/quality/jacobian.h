@@ -36,6 +36,11 @@ std::array<double, 9> jacobian_determinants(const HexPoints& x);
 double scaled_jacobian(const HexPoints& x);
 double condition_number(const HexPoints& x);
 double edge_ratio(const HexPoints& x);
+// The three at once, on shared edges and frames (the quality summary): bitwise the values of the three calls.
+struct HexShape {
+  double scaled_jacobian, condition, edge_ratio;
+};
+HexShape hex_shape(const HexPoints& x);
 // True when every corner determinant is > 0, decided exactly (orient3d). Necessary, not sufficient, for a valid
 // hex: validity is exact::hex_certified_valid.
 bool corners_positive_exact(const HexPoints& x);
