@@ -1,5 +1,6 @@
 #include "invariants/face_table.h"
 
+#include "core/huge_pages.h"
 #include "core/parallel.h"
 
 #include <algorithm>
@@ -89,7 +90,7 @@ FaceTable::FaceTable(const HexMesh& mesh, Faces which) {
     for (int f = 0; f < 6; ++f)
       if (kept(h, f)) ++offsets_[bucket_of(smallest_id(h, f)) + 1];
   for (size_t b = 0; b < buckets; ++b) offsets_[b + 1] += offsets_[b];
-  entries_.resize(faces);
+  resize_huge(entries_, faces);
   {
     std::vector<uint32_t> fill(offsets_.begin(), offsets_.end() - 1);
     for (size_t e = 0; e < mesh.hexes.size(); ++e)

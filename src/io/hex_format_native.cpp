@@ -1,6 +1,8 @@
 // The native `.hex` format (layout documented in io/hex_mesh_io.h).
 #include "io/hex_io_detail.h"
 
+#include "core/huge_pages.h"
+
 namespace hexref::detail {
 
 void write_native(OutBuffer& out, const HexMesh& m) {
@@ -49,7 +51,7 @@ HexMesh read_native(const std::string& path, std::string_view data) {
   in.expect("vertices");
   int64_t nv = in.integer("vertex count", 0, UINT32_MAX);
   in.check_count(nv, 6, "vertices");
-  m.vertices.resize(static_cast<size_t>(nv));
+  resize_huge(m.vertices, static_cast<size_t>(nv));
   for (int64_t i = 0; i < nv; ++i) {
     Vec3& p = m.vertices[static_cast<size_t>(i)];
     for (int k = 0; k < 3; ++k) p[k] = in.real("coordinate of vertex", i + 1);
@@ -57,9 +59,9 @@ HexMesh read_native(const std::string& path, std::string_view data) {
   in.expect("hexes");
   int64_t nh = in.integer("hex count", 0, UINT32_MAX);
   in.check_count(nh, 20, "hexes");
-  m.hexes.resize(static_cast<size_t>(nh));
-  m.region.resize(static_cast<size_t>(nh));
-  m.level.resize(static_cast<size_t>(nh));
+  resize_huge(m.hexes, static_cast<size_t>(nh));
+  resize_huge(m.region, static_cast<size_t>(nh));
+  resize_huge(m.level, static_cast<size_t>(nh));
   for (int64_t h = 0; h < nh; ++h) {
     for (int k = 0; k < 8; ++k) {
       int64_t v = in.integer("hex vertex");

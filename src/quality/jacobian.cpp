@@ -1,5 +1,6 @@
 #include "quality/jacobian.h"
 
+#include "core/huge_pages.h"
 #include "core/parallel.h"
 
 #include <algorithm>
@@ -197,7 +198,9 @@ bool ids_valid(const HexMesh& mesh, const Hex& h) {
 
 HexCertificates certify_hexes(const HexMesh& mesh) {
   const size_t n = mesh.hexes.size();
-  HexCertificates c{std::vector<int8_t>(n), std::vector<double>(n, 0)};
+  HexCertificates c;
+  resize_huge(c.validity, n);
+  resize_huge(c.distortion, n);
   parallel_for(IndexRange(0, n, 1024), [&](const IndexRange& r) {
     for (size_t e = r.begin(); e != r.end(); ++e) {
       if (!ids_valid(mesh, mesh.hexes[e])) { c.validity[e] = kMissingVertex; continue; }
@@ -211,7 +214,8 @@ HexCertificates certify_hexes(const HexMesh& mesh) {
 
 JacobianSummary summarize_jacobians(const HexMesh& mesh, const HexCertificates& certificates) {
   const size_t n = mesh.hexes.size();
-  std::vector<double> sj(n), cond(n), ratio(n);
+  std::vector<double> sj, cond, ratio;
+  for (auto* v : {&sj, &cond, &ratio}) resize_huge(*v, n);
   parallel_for(size_t(0), n, [&](size_t e) {
     if (certificates.validity[e] == kMissingVertex) { sj[e] = -1, cond[e] = ratio[e] = INFINITY; return; }
     const HexShape shape = hex_shape(hex_points(mesh, e));
