@@ -14,10 +14,17 @@ using FaceKey = std::array<uint32_t, 4>;
 struct Constraints {
   std::vector<std::pair<std::pair<uint32_t, uint32_t>, uint32_t>> edge_node;
   std::vector<std::pair<FaceKey, uint32_t>> face_node;
+  std::vector<char> master;  // per vertex id: a master of some declared node
 
-  explicit Constraints(const HexMesh& mesh) {
+  // Edge nodes only (HangingEdges), or faces and masters too (covers).
+  explicit Constraints(const HexMesh& mesh, bool edges_only = false) {
     for (const HangingNode& h : mesh.hanging) {
       if (h.kind == 2) edge_node.push_back({edge_key(h.masters[0], h.masters[1]), h.vertex});
+      if (edges_only) continue;
+      for (int i = 0; i < h.kind && i < 4; ++i) {
+        if (h.masters[i] >= master.size()) master.resize(size_t(h.masters[i]) + 1, 0);
+        master[h.masters[i]] = 1;
+      }
       if (h.kind == 4) {
         FaceKey k{h.masters[0], h.masters[1], h.masters[2], h.masters[3]};
         std::sort(k.begin(), k.end());
@@ -38,6 +45,13 @@ struct Constraints {
   }
   bool edge(uint32_t a, uint32_t b, uint32_t& out) const { return lookup(edge_node, edge_key(a, b), out); }
   bool centre(const FaceKey& sorted, uint32_t& out) const { return lookup(face_node, sorted, out); }
+  // Both covers need a declared node on the face's edges or centre, so all 4 corners are masters: most
+  // boundary faces are refused here without a search.
+  bool may_cover(const std::array<uint32_t, 4>& corners) const {
+    for (uint32_t v : corners)
+      if (v >= master.size() || !master[v]) return false;
+    return true;
+  }
 };
 
 // The entry of the face with these 4 ids when exactly one hex uses it.
@@ -77,7 +91,7 @@ bool cover_two(const Constraints& c, const FaceTable& faces, const std::array<ui
 
 }  // namespace
 
-HangingEdges::HangingEdges(const HexMesh& mesh) { midpoint_ = Constraints(mesh).edge_node; }
+HangingEdges::HangingEdges(const HexMesh& mesh) { midpoint_ = std::move(Constraints(mesh, true).edge_node); }
 
 void HangingEdges::split(uint32_t a, uint32_t b, std::vector<std::pair<uint32_t, uint32_t>>& out) const {
   // Iterative, with a bound: a cyclic set of declarations (bad input) must not recurse without end.
@@ -95,31 +109,43 @@ void HangingEdges::split(uint32_t a, uint32_t b, std::vector<std::pair<uint32_t,
   }
 }
 
-std::vector<uint32_t> open_faces(const HexMesh& mesh, const FaceTable& faces) {
+namespace {
+
+std::vector<uint32_t> open_faces_given(const FaceTable& faces, const std::vector<FaceCover>& covers) {
   std::vector<char> in_cover(faces.entries().size(), 0);
-  for (const FaceCover& c : covered_faces(mesh, faces)) {
+  for (const FaceCover& c : covers) {
     in_cover[c.coarse] = 1;
     for (int i = 0; i < c.count; ++i) in_cover[c.fine[i]] = 1;
   }
   std::vector<uint32_t> out;
-  faces.for_each_group([&](const FaceTable::Group& g) {
-    if (g.size() == 1 && !in_cover[g.begin]) out.push_back(g.begin);
-  });
+  for (uint32_t entry : faces.single_entries())
+    if (!in_cover[entry]) out.push_back(entry);
   return out;
 }
+
+}  // namespace
+
+std::vector<uint32_t> open_faces(const HexMesh& mesh, const FaceTable& faces) {
+  return open_faces_given(faces, covered_faces(mesh, faces));
+}
+
+MeshFaces::MeshFaces(const HexMesh& mesh)
+    : table(mesh), covers(covered_faces(mesh, table)), open(open_faces_given(table, covers)) {}
 
 std::vector<FaceCover> covered_faces(const HexMesh& mesh, const FaceTable& faces) {
   std::vector<FaceCover> covers;
   if (mesh.hanging.empty()) return covers;
   const Constraints constraints(mesh);
-  faces.for_each_group([&](const FaceTable::Group& g) {
-    if (g.size() != 1) return;
-    const std::array<uint32_t, 4> cyc = FaceTable::cyclic(mesh, faces.entries()[g.begin]);
+  for (uint32_t entry : faces.single_entries()) {
+    const std::array<uint32_t, 4> cyc = FaceTable::cyclic(mesh, faces.entries()[entry]);
+    if (!constraints.may_cover(cyc)) continue;
+    FaceKey key = cyc;
+    std::sort(key.begin(), key.end());
     FaceCover cover;
-    cover.coarse = g.begin;
-    if (cover_four(constraints, faces, faces.key(g), cyc, cover) || cover_two(constraints, faces, cyc, cover))
+    cover.coarse = entry;
+    if (cover_four(constraints, faces, key, cyc, cover) || cover_two(constraints, faces, cyc, cover))
       covers.push_back(cover);
-  });
+  }
   return covers;
 }
 

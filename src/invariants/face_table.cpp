@@ -1,5 +1,6 @@
 #include "invariants/face_table.h"
 
+#include "core/huge_pages.h"
 #include "core/parallel.h"
 
 #include <algorithm>
@@ -10,11 +11,20 @@
 namespace hexref {
 
 namespace {
+// A 5-comparator sorting network: branch-free on 4 ids (std::sort's loop dominated the table's build).
 FaceTable::Key sorted_face(const Hex& h, int f) {
   FaceTable::Key k;
   for (int i = 0; i < 4; ++i) k[i] = h[kHexFaces[f][i]];
-  std::sort(k.begin(), k.end());
+  auto order = [&](int i, int j) {
+    const uint32_t lo = std::min(k[i], k[j]), hi = std::max(k[i], k[j]);
+    k[i] = lo, k[j] = hi;
+  };
+  order(0, 1), order(2, 3), order(0, 2), order(1, 3), order(1, 2);
   return k;
+}
+uint32_t smallest_id(const Hex& h, int f) {
+  const auto& c = kHexFaces[f];
+  return std::min(std::min(h[c[0]], h[c[1]]), std::min(h[c[2]], h[c[3]]));
 }
 bool rest_less(const FaceTable::Entry& a, const FaceTable::Entry& b) {
   if (a.rest[0] != b.rest[0]) return a.rest[0] < b.rest[0];
@@ -59,16 +69,17 @@ FaceTable::FaceTable(const HexMesh& mesh, Faces which) {
       if (!mixed[h[kHexFaces[f][i]]]) return false;
     return true;
   };
-  size_t faces = 0;
-  for (const Hex& h : mesh.hexes)
-    for (int f = 0; f < 6; ++f) faces += kept(h, f);
+  size_t faces = mixed.empty() ? mesh.hexes.size() * 6 : 0;
+  if (!mixed.empty())
+    for (const Hex& h : mesh.hexes)
+      for (int f = 0; f < 6; ++f) faces += kept(h, f);
   // Minimum ids per face, to bucket; sparse ids get a dense rank (order-preserving) instead of id buckets.
   size_t buckets = mesh.hexes.empty() ? 0 : size_t(max_id) + 1;
   if (buckets > 4 * (faces + mesh.vertices.size()) + 1024) {
     ids_.reserve(faces);
     for (const Hex& h : mesh.hexes)
       for (int f = 0; f < 6; ++f)
-        if (kept(h, f)) ids_.push_back(sorted_face(h, f)[0]);
+        if (kept(h, f)) ids_.push_back(smallest_id(h, f));
     std::sort(ids_.begin(), ids_.end());
     ids_.erase(std::unique(ids_.begin(), ids_.end()), ids_.end());
     ids_.shrink_to_fit();
@@ -77,9 +88,9 @@ FaceTable::FaceTable(const HexMesh& mesh, Faces which) {
   offsets_.assign(buckets + 1, 0);
   for (const Hex& h : mesh.hexes)
     for (int f = 0; f < 6; ++f)
-      if (kept(h, f)) ++offsets_[bucket_of(sorted_face(h, f)[0]) + 1];
+      if (kept(h, f)) ++offsets_[bucket_of(smallest_id(h, f)) + 1];
   for (size_t b = 0; b < buckets; ++b) offsets_[b + 1] += offsets_[b];
-  entries_.resize(faces);
+  resize_huge(entries_, faces);
   {
     std::vector<uint32_t> fill(offsets_.begin(), offsets_.end() - 1);
     for (size_t e = 0; e < mesh.hexes.size(); ++e)
@@ -92,6 +103,9 @@ FaceTable::FaceTable(const HexMesh& mesh, Faces which) {
   parallel_for(IndexRange(0, buckets, 4096), [&](const IndexRange& r) {
     for (size_t b = r.begin(); b != r.end(); ++b)
       std::sort(entries_.begin() + offsets_[b], entries_.begin() + offsets_[b + 1], rest_less);
+  });
+  for_each_group([&](const Group& g) {
+    if (g.size() == 1) singles_.push_back(g.begin);
   });
 }
 
@@ -131,6 +145,9 @@ FaceTable::Pairing FaceTable::pairing(const HexMesh& mesh, const Entry& a, const
 
 std::string FaceTable::shared_face_problem(const HexMesh& mesh, const Group& g) const {
   const Entry& first = entries_[g.begin];
+  // The common case (a conforming interior face) decides on ids alone: no text is made for it.
+  const Pairing two = g.size() == 2 ? pairing(mesh, first, entries_[g.begin + 1]) : Pairing::Crossed;
+  if (g.size() == 2 && two == Pairing::Opposite) return {};
   const auto ids = [](const std::array<uint32_t, 4>& c) {
     return "(" + std::to_string(c[0]) + " " + std::to_string(c[1]) + " " + std::to_string(c[2]) + " " +
            std::to_string(c[3]) + ")";
@@ -139,12 +156,9 @@ std::string FaceTable::shared_face_problem(const HexMesh& mesh, const Group& g) 
   if (g.size() == 2) {
     const Entry& second = entries_[g.begin + 1];
     const std::string hexes = " is used by hexes " + std::to_string(first.hex()) + " and " + std::to_string(second.hex());
-    switch (pairing(mesh, first, second)) {
-      case Pairing::Opposite: return {};
-      case Pairing::Same: return face + hexes + " in the same cyclic order: a fold (both hexes lie on one side of it)";
-      case Pairing::Crossed: return face + hexes + " with different edges (hex " + std::to_string(second.hex()) +
-                                    " has " + ids(cyclic(mesh, second)) + ")";
-    }
+    if (two == Pairing::Same) return face + hexes + " in the same cyclic order: a fold (both hexes lie on one side of it)";
+    return face + hexes + " with different edges (hex " + std::to_string(second.hex()) + " has " +
+           ids(cyclic(mesh, second)) + ")";
   }
   std::string out = face + " is used by " + std::to_string(g.size()) + " hexes:";
   for (uint32_t i = g.begin; i < g.end && i < g.begin + 8; ++i) out += " " + std::to_string(entries_[i].hex());
