@@ -341,7 +341,7 @@ void apply(const Search& s, const Corners& x, HexCertificate& cert) {
 // bilinear in (v, w), so bounded in magnitude by its largest value at the four corners (E_k - C_u) . (C_v x C_w);
 // four terms with two or three D's, bounded by Hadamard's inequality with r_a = max_k |E_k - C_a| (a convex
 // combination's norm is at most the largest) and |C_a|. det C above the sum of those bounds proves det J > 0 on
-// the whole cube. It holds for every parallelepiped (no deviation) and for the mildly twisted hexes that fill
+// the whole cube. It holds for every parallelepiped not flat below the margin (no deviation) and for the mildly twisted hexes that fill
 // most meshes, with a third of the coefficients' arithmetic.
 //
 // Rounding (eps = 2^-53; U, V, W the largest edge coordinates per axis, as in the static filter): a computed mean

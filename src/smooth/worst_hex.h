@@ -1,7 +1,7 @@
 // What holds the worst hex (issue 21: where the optimisation cannot lift the minimum, say which limit holds): the
 // hex of the smallest scaled Jacobian and, for each of its corners, why the position post-processing after
 // smoothing (quality_optimisation.h) keeps it or how it may move. The rules are the optimiser's: pinned vertices
-// (smooth/pinned_vertices.h: the box planes, hanging nodes and their masters) stay; an interface vertex moves on
+// (smooth/pinned_vertices.h, pin_reasons: the box planes, hanging nodes and their masters) stay; an interface vertex moves on
 // its surface, a crease vertex along its crease, a feature corner stays; every other vertex is free.
 #pragma once
 #include <array>

@@ -15,6 +15,7 @@ namespace {
 
 const Vec3 kCube[8] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
 const Box3 kUnit{{0, 0, 0}, {1, 1, 1}};
+const Box3 kIcosphereBox{{-1.5, -1.5, -1.5}, {1.5, 1.5, 1.5}};
 
 HexMesh unit_cube() {
   HexMesh m;
@@ -156,16 +157,22 @@ TEST(Severity, UnreferencedVertexIsAWarningOnlyWhenLenient) {
   EXPECT_TRUE(check_unreferenced_vertices(m).fails(false));
 }
 
+// hexref's adaptive mesh of an icosphere at 4 levels (hanging nodes), or its uniform mesh.
+HexMesh icosphere_mesh(SplitMode split = SplitMode::Adaptive) {
+  LoadedInput loaded = prepare_objects({{"icosphere", examples::icosphere({0.013, 0.021, 0.007}, 1.0, 3)}});
+  const PipelineInput input = make_pipeline_input(loaded, kIcosphereBox);
+  MeshOptions options;
+  options.levels = 4;
+  options.split = split;
+  return run_mesh_pipeline(input, options, {}).mesh;
+}
+
 // hexref's own adaptive output (hanging nodes): its boundary covers the box through T-junctions; an interior
 // hex deleted is a cavity, and the volume of the box less the void still matches.
 TEST(Cavities, HexrefOutputCoversItsBoxAndADeletedHexIsACavity) {
-  LoadedInput loaded = prepare_objects({{"icosphere", examples::icosphere({0.013, 0.021, 0.007}, 1.0, 3)}});
-  const PipelineInput input = make_pipeline_input(loaded, Box3{{-1.5, -1.5, -1.5}, {1.5, 1.5, 1.5}});
-  MeshOptions options;
-  options.levels = 4;
-  HexMesh m = run_mesh_pipeline(input, options, {}).mesh;
+  HexMesh m = icosphere_mesh();
   ASSERT_FALSE(m.hanging.empty());
-  BoxBoundary b = box_boundary(m, input.domain);
+  BoxBoundary b = box_boundary(m, kIcosphereBox);
   EXPECT_TRUE(b.covered);
   EXPECT_TRUE(b.off_box.empty());
   // The first hex inside the sphere (no vertex on the box): delete it.
@@ -174,7 +181,7 @@ TEST(Cavities, HexrefOutputCoversItsBoxAndADeletedHexIsACavity) {
   m.hexes.erase(m.hexes.begin() + e);
   m.region.erase(m.region.begin() + e);
   m.level.erase(m.level.begin() + e);
-  b = box_boundary(m, input.domain);
+  b = box_boundary(m, kIcosphereBox);
   EXPECT_TRUE(b.covered);
   EXPECT_GE(b.off_box.size(), 6u);
   const CheckMeshResult r = check_mesh(m, nullptr, {});
@@ -186,11 +193,7 @@ TEST(Cavities, HexrefOutputCoversItsBoxAndADeletedHexIsACavity) {
 // output): every coarse face lies on its four finer neighbours, two closed, oppositely oriented sheets that a
 // closed-surface test accepts; I-CONF names the T-junctions. The uniform mesh of the same input has none.
 TEST(Folds, UndeclaredHangingNodesAreTJunctions) {
-  LoadedInput loaded = prepare_objects({{"icosphere", examples::icosphere({0.013, 0.021, 0.007}, 1.0, 3)}});
-  const PipelineInput input = make_pipeline_input(loaded, Box3{{-1.5, -1.5, -1.5}, {1.5, 1.5, 1.5}});
-  MeshOptions options;
-  options.levels = 4;
-  HexMesh m = run_mesh_pipeline(input, options, {}).mesh;
+  HexMesh m = icosphere_mesh();
   ASSERT_FALSE(m.hanging.empty());
   const size_t hanging = m.hanging.size();
   m.hanging.clear();
@@ -205,8 +208,7 @@ TEST(Folds, UndeclaredHangingNodesAreTJunctions) {
   }
   EXPECT_GE(t_junctions, static_cast<int64_t>(hanging) / 4) << "one violation per coarse edge with a midpoint";
   EXPECT_TRUE(first_named);
-  options.split = SplitMode::Uniform;
-  const HexMesh uniform = run_mesh_pipeline(input, options, {}).mesh;
+  const HexMesh uniform = icosphere_mesh(SplitMode::Uniform);
   ASSERT_TRUE(uniform.hanging.empty());
   EXPECT_TRUE(check_mesh(uniform, nullptr, {}).ok());
 }
