@@ -262,8 +262,9 @@ Meshed mesh_scene(const Scene& scene, CheckLevel check, const Box3* domain, int 
   pin.scaffold = std::move(scaffold);
   MeshOptions o;
   if (smooth_steps >= 0) o.smooth.steps = smooth_steps;
-  if (smooth_steps == 0) {  // no position post-processing at all (feature capture, the optimiser, the distance and crease fits depend on order)
+  if (smooth_steps == 0) {  // no position post-processing at all (feature capture, the optimiser, the distance and crease fits and the lift depend on order)
     o.optimise.sweeps = 0;
+    o.lift.rounds = 0;
     o.distance_fit.passes = 0;
     o.crease_fit.rounds = 0;
     o.features.capture = false;

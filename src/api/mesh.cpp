@@ -27,6 +27,7 @@ MeshRunOptions internal_options(const MeshOptions& o) {
   m.optimise.target = o.optimise_target;
   m.distance_fit.passes = o.distance_fit;
   m.crease_fit.rounds = o.crease_fit;
+  m.lift.rounds = o.lift;
   m.features.enabled = o.features;
   m.features.capture = o.feature_capture;
   m.features.cos_sharp = o.feature_cos;

@@ -221,6 +221,7 @@ void check_mesh_options(const MeshOptions& o) {
   require(o.optimise.sweeps >= 0 && o.optimise.sweeps <= 100, "--optimise must be in [0, 100]");
   require(o.optimise.target > 0 && o.optimise.target <= 1, "--optimise-target must be in (0, 1]");
   require(o.distance_fit.passes >= 0 && o.distance_fit.passes <= 100, "--distance-fit must be in [0, 100]");
+  require(o.lift.rounds >= 0 && o.lift.rounds <= 1000, "--lift must be in [0, 1000]");
   require(o.crease_fit.rounds >= 0 && o.crease_fit.rounds <= 100, "--crease-fit must be in [0, 100]");
   require(o.features.cos_sharp > 0 && o.features.cos_sharp <= 1, "--feature-angle must be in (0, 90) degrees");
   require(o.features.cos_corner > 0 && o.features.cos_corner <= 1, "--corner-angle must be in (0, 90) degrees");
@@ -417,6 +418,13 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
       fit_creases(result.mesh, input.domain, iface, curves, surfaces, result.tolerance.rounded, fit, options.optimise,
                   tags, result.crease_fit);
       clock.lap("crease_fit");
+    }
+    if (options.lift.rounds > 0) {
+      say("lifting the minimum");
+      LiftOptions lift = options.lift;
+      lift.target = options.optimise.target;
+      lift_minimum(result.mesh, input.domain, iface, tags, surfaces, lift, result.lift, curves);
+      clock.lap("lift");
     }
   }
 

@@ -54,6 +54,7 @@ struct MeshOptions {
   OptimiseOptions optimise;  // S57+: local optimisation of the worst hexes after smoothing (sweeps = 0: off)
   DistanceFitOptions distance_fit;  // then interface vertices beyond the tolerance pulled in (passes = 0: off)
   CreaseFitOptions crease_fit;      // then interface vertices pulled onto the input's creases (passes = 0: off)
+  LiftOptions lift;                 // then the minimum's lift (rounds = 0: off; target from optimise)
   BoundaryMergeOptions boundary_merge;  // S59, last (max_angle_degrees < 0: off); min_quality set from smooth
   CheckLevel check = CheckLevel::Cheap;
   uint64_t max_memory = 0;   // bytes; each attempt (also a raised one) is refused over it (resource_estimate.h); 0: none
@@ -118,6 +119,7 @@ struct MeshResult {
   OptimiseStats optimisation;
   DistanceFitStats distance_fit;
   CreaseFitStats crease_fit;
+  LiftStats lift;
   BoundaryMergeStats boundary_merge;
   JacobianSummary quality;  // of the output mesh (histogram included)
   std::vector<InvariantReport> invariants;

@@ -146,6 +146,10 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
   report["optimisation"] = {{"sweeps_performed", op.sweeps_performed}, {"vertices_visited", op.vertices_visited},
                             {"moves_kept", op.moves_kept}, {"min_scaled_jacobian_before", op.min_scaled_jacobian_before},
                             {"min_scaled_jacobian_after", op.min_scaled_jacobian_after}};
+  const LiftStats& lift = result.lift;
+  report["lift"] = {{"rounds_performed", lift.rounds_performed}, {"moves_kept", lift.moves_kept},
+                    {"min_scaled_jacobian_before", lift.min_scaled_jacobian_before},
+                    {"min_scaled_jacobian_after", lift.min_scaled_jacobian_after}};
   const DistanceFitStats& fit = result.distance_fit;
   report["distance_fit"] = {{"passes_performed", fit.passes_performed}, {"far_before", fit.far_before},
                             {"far_after", fit.far_after}, {"moves_full", fit.moves_full},
@@ -155,6 +159,8 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
   const CreaseFitStats& crease = result.crease_fit;
   report["crease_fit"] = {{"rounds_performed", crease.rounds_performed}, {"passes_performed", crease.passes_performed},
                           {"samples", crease.samples}, {"optimiser_moves", crease.optimiser_moves},
+                          {"min_scaled_jacobian_before", crease.min_scaled_jacobian_before},
+                          {"min_scaled_jacobian_after", crease.min_scaled_jacobian_after},
                           {"far_before", crease.far_before}, {"far_after", crease.far_after},
                           {"moves_full", crease.moves_full}, {"moves_partial", crease.moves_partial}};
   const BoundaryMergeStats& bm = result.boundary_merge;

@@ -56,6 +56,7 @@ nlohmann::json parameters_json(const MeshRunOptions& options) {
       {"optimise_target", o.optimise.target},
       {"distance_fit", o.distance_fit.passes},
       {"crease_fit", o.crease_fit.rounds},
+      {"lift", o.lift.rounds},
       {"features", o.features.enabled},
       {"feature_capture", o.features.capture},
       {"feature_cos", o.features.cos_sharp},

@@ -287,6 +287,7 @@ void fit_creases(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface, c
   if (options.rounds <= 0 || options.passes <= 0 || curves.empty()) return;
   CreaseFit fit(mesh, domain, iface, curves, surfaces, tau, options, tags, stats);
   stats.far_before = fit.count_far();
+  stats.min_scaled_jacobian_before = minimum_scaled_jacobian(mesh);
   for (int round = 0; round < options.rounds; ++round) {
     ++stats.rounds_performed;
     const std::vector<uint32_t> moved = fit.round();
@@ -303,6 +304,7 @@ void fit_creases(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface, c
     }
   }
   stats.far_after = fit.count_far();
+  stats.min_scaled_jacobian_after = minimum_scaled_jacobian(mesh);
 }
 
 }  // namespace hexref

@@ -54,6 +54,7 @@ struct CreaseFitStats {
   int64_t far_before = 0, far_after = 0;  // samples farther than goal * tau_r, before and after
   int64_t moves_full = 0, moves_partial = 0;
   int64_t optimiser_moves = 0;  // moves kept by the local optimisation between the rounds
+  double min_scaled_jacobian_before = 0, min_scaled_jacobian_after = 0;  // of the mesh (measured when it ran)
 };
 
 // tags (per vertex, or empty): a moved Smooth vertex becomes Edge (Corner when pulled onto a feature corner), so

@@ -59,6 +59,37 @@ class Optimiser {
     }
   }
 
+  // The lift (header): rounds over the hexes near the minimum, their qualities kept up to date move by move.
+  void lift(const LiftOptions& options, LiftStats& stats) {
+    std::vector<double> q(m_.hexes.size());
+    parallel_for(size_t(0), m_.hexes.size(), [&](size_t e) { q[e] = scaled_jacobian(hex_points(m_, e)); });
+    for (int round = 0; round < options.rounds; ++round) {
+      const double minimum = q.empty() ? 2 : *std::min_element(q.begin(), q.end());
+      const double bound = std::min(options.target, minimum + options.margin);
+      std::vector<std::pair<double, uint32_t>> low;
+      for (size_t e = 0; e < q.size(); ++e)
+        if (q[e] < bound) low.push_back({q[e], static_cast<uint32_t>(e)});
+      if (low.empty()) break;
+      std::sort(low.begin(), low.end());
+      ++stats.rounds_performed;
+      int64_t kept = 0;
+      for (const auto& [quality, e] : low) {
+        std::array<uint32_t, 8> corners = m_.hexes[e];
+        std::sort(corners.begin(), corners.end());
+        for (uint32_t v : corners) {
+          if (role_[v] == kStays) continue;
+          for (int r = 0; r < options.repeats && lift_vertex(v, options); ++r) {
+            ++kept;
+            for (uint32_t i = start_[v]; i < start_[v + 1]; ++i)
+              q[items_[i]] = scaled_jacobian(hex_points(m_, items_[i]));
+          }
+        }
+      }
+      stats.moves_kept += kept;
+      if (kept == 0) break;
+    }
+  }
+
  private:
   void build_vertex_hexes() {
     Csr around = vertex_hexes(m_);
@@ -171,6 +202,90 @@ class Optimiser {
     return best > f0 ? best - f0 : 0;
   }
 
+  // The gradient of hex e's scaled Jacobian in v's position (central differences, step eps).
+  Vec3 quality_gradient(uint32_t e, uint32_t v, const Vec3& at, double eps) const {
+    Vec3 g;
+    for (int a = 0; a < 3; ++a) {
+      Vec3 d;
+      d[a] = eps;
+      g[a] = (hex_quality_with(e, v, at + d) - hex_quality_with(e, v, at - d)) / (2 * eps);
+    }
+    return g;
+  }
+
+  // Unit directions that raise the minimum of v's lowest hexes (those within margin of the lowest, at most 4):
+  // each one's gradient, and for each pair the shortest vector of the segment between their gradients (the
+  // steepest ascent of the pair's minimum) and the sum of their unit gradients.
+  std::vector<Vec3> ascent_directions(uint32_t v, double lowest, double margin, double eps) const {
+    std::vector<std::pair<double, uint32_t>> low;
+    for (uint32_t i = start_[v]; i < start_[v + 1]; ++i) {
+      const double s = hex_quality_with(items_[i], v, m_.vertices[v]);
+      if (s < lowest + margin) low.push_back({s, items_[i]});
+    }
+    std::sort(low.begin(), low.end());
+    if (low.size() > 4) low.resize(4);
+    std::vector<Vec3> g, out;
+    for (const auto& entry : low) {
+      const Vec3 gi = quality_gradient(entry.second, v, m_.vertices[v], eps);
+      if (norm(gi) > 0) g.push_back((1.0 / norm(gi)) * gi), out.push_back(g.back());
+    }
+    for (size_t i = 0; i < g.size(); ++i)
+      for (size_t j = i + 1; j < g.size(); ++j) {
+        // a weights b and b weights a: the same vector whichever of the two comes first (a mirrored mesh
+        // lists tied hexes in another order)
+        const Vec3 &a = g[i], &b = g[j];
+        const double ab = dot(a, b), wa = dot(b, b) - ab, wb = dot(a, a) - ab;
+        const Vec3 shortest = wa <= 0 ? b : wb <= 0 ? a : wa * a + wb * b;
+        for (const Vec3& d : {shortest, a + b})
+          if (norm(d) > 1e-12) out.push_back((1.0 / norm(d)) * d);
+      }
+    return out;
+  }
+
+  // The mean over v's hexes of their scaled Jacobians clamped at target, with v at p.
+  double clamped_mean(uint32_t v, const Vec3& p, double target) const {
+    double sum = 0;
+    for (uint32_t i = start_[v]; i < start_[v + 1]; ++i) sum += std::min(hex_quality_with(items_[i], v, p), target);
+    return sum / std::max<uint32_t>(1, start_[v + 1] - start_[v]);
+  }
+
+  // The lift's move of v (header): the position, over every step length and direction, with the largest clamped
+  // mean among those keeping the minimum of v's hexes; kept when the mean rises and the gate passes.
+  bool lift_vertex(uint32_t v, const LiftOptions& options) {
+    const Vec3 start = m_.vertices[v];
+    uint32_t worst_hex = 0;
+    const double f0 = local_min(v, start, &worst_hex);
+    if (!(f0 < options.target)) return false;
+    const double h = mean_edge_length(v);
+    if (!(h > 0)) return false;
+    std::vector<Vec3> directions = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    for (const Vec3& d : ascent_directions(v, f0, options.margin, 1e-4 * h)) directions.push_back(d);
+    const bool guarded = std::binary_search(guarded_.begin(), guarded_.end(), v);
+    const double crease_before = guarded ? crease_distance(v, start) : 0;
+    const double keep = std::nextafter(f0, -INFINITY);  // all_above is strict: this keeps f0 itself
+    const double now = clamped_mean(v, start, options.target) + 1e-9;
+    std::vector<std::pair<double, Vec3>> better;  // (clamped mean, position), the best tried first
+    for (double step = 0.25 * h; step >= h / 32; step *= 0.5)
+      for (const Vec3& d : directions) {
+        const Vec3 p = place(v, start + step * d);
+        if (guarded && crease_distance(v, p) > crease_before) continue;
+        double f;
+        if (!all_above(v, p, keep, worst_hex, &f)) continue;
+        const double score = clamped_mean(v, p, options.target);
+        if (score > now) better.push_back({score, p});
+      }
+    std::stable_sort(better.begin(), better.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    if (better.size() > 4) better.resize(4);
+    MoveGate gate(m_, GateRule{false, 0, options_.max_condition, options_.max_edge_ratio});
+    gate.watch(items_.begin() + start_[v], items_.begin() + start_[v + 1]);
+    for (const auto& candidate : better) {
+      m_.vertices[v] = candidate.second;
+      if (gate.passes()) return true;
+    }
+    m_.vertices[v] = start;
+    return false;
+  }
+
   // Moves v to its best position when that raises the minimum of its hexes (the search decided it, in floating
   // point) and the gate passes: every hex stays certified valid, within the shape caps when they are set.
   int improve(uint32_t v) {
@@ -205,6 +320,25 @@ void optimise_worst_hexes(HexMesh& mesh, const Box3& domain, const InterfaceSet&
   if (focus.empty()) stats.min_scaled_jacobian_before = minimum_scaled_jacobian(mesh);
   if (options.sweeps > 0) Optimiser(mesh, domain, iface, tags, surfaces, options, stats, curves).run(focus);
   if (focus.empty()) stats.min_scaled_jacobian_after = minimum_scaled_jacobian(mesh);
+}
+
+void lift_minimum(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface, const std::vector<FeatureTag>& tags,
+                  const SurfaceIndex& surfaces, const LiftOptions& options, LiftStats& stats,
+                  const std::vector<FeatureCurves>& curves) {
+  stats.min_scaled_jacobian_before = minimum_scaled_jacobian(mesh);
+  if (options.rounds > 0) {
+    // The scaled Jacobian lets a hex be squashed flat: no hex may end above the mesh's condition number and edge
+    // ratio before the lift (or its own, when higher).
+    OptimiseOptions shape;
+    for (size_t e = 0; e < mesh.hexes.size(); ++e) {
+      const HexPoints x = hex_points(mesh, e);
+      shape.max_condition = std::max(shape.max_condition, condition_number(x));
+      shape.max_edge_ratio = std::max(shape.max_edge_ratio, edge_ratio(x));
+    }
+    OptimiseStats unused;
+    Optimiser(mesh, domain, iface, tags, surfaces, shape, unused, curves).lift(options, stats);
+  }
+  stats.min_scaled_jacobian_after = minimum_scaled_jacobian(mesh);
 }
 
 }  // namespace hexref

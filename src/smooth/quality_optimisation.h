@@ -46,6 +46,27 @@ struct OptimiseStats {
   double min_scaled_jacobian_before = 0, min_scaled_jacobian_after = 0;
 };
 
+// The minimum's lift (after the crease fit; beyond the paper, spec/smoothing.md): the sweeps above stall where two
+// hexes around a vertex tie for the minimum (a move that raises one lowers the other) and leave it to the order of
+// the sweep. The lift works only on the hexes within `margin` of the mesh's current minimum, in rounds until a
+// round moves nothing: each of their movable vertices, repeatedly, takes the pattern-search position that keeps
+// the minimum of its hexes (never lower) and raises the mean of their scaled Jacobians clamped at the target. The
+// directions include the steepest ascent of the minimum of each pair of its lowest hexes (the shortest vector of
+// the segment between their gradients), which is where a tie is broken. Same gate and roles as above, and no hex
+// may end with a condition number or edge ratio above max(its own, the mesh's maximum before the lift).
+struct LiftOptions {
+  int rounds = 30;       // 0: off
+  double margin = 0.05;  // hexes below min(target, mesh minimum + margin) are worked on
+  double target = 0.5;
+  int repeats = 16;      // moves of one vertex in a row
+};
+
+struct LiftStats {
+  int rounds_performed = 0;
+  int64_t moves_kept = 0;
+  double min_scaled_jacobian_before = 0, min_scaled_jacobian_after = 0;
+};
+
 // curves (per object, or empty): with them an Edge-tagged vertex (a crease vertex) may move too, projected onto
 // its surface like a smooth vertex, but only to where it is not farther from the input's creases than before
 // (so the crease fit's work is kept); without them it stays. focus (per hex, or empty: all): only the flagged
@@ -54,5 +75,10 @@ void optimise_worst_hexes(HexMesh& mesh, const Box3& domain, const InterfaceSet&
                           const std::vector<FeatureTag>& tags, const SurfaceIndex& surfaces, const OptimiseOptions& options,
                           OptimiseStats& stats, const std::vector<FeatureCurves>& curves = {},
                           const std::vector<char>& focus = {});
+
+// curves as above (crease vertices move only where they are not farther from the creases).
+void lift_minimum(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface, const std::vector<FeatureTag>& tags,
+                  const SurfaceIndex& surfaces, const LiftOptions& options, LiftStats& stats,
+                  const std::vector<FeatureCurves>& curves = {});
 
 }  // namespace hexref

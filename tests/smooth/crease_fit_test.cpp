@@ -1,7 +1,7 @@
 // Crease fit (smooth/crease_fit.h; issue 4): on generated sharp inputs whose creases are oblique to the lattice
 // (a rotated box: convex creases; a rotated L-prism: a concave one too), where the cut-cell interface chamfers
 // every crease, the fit brings the interface edges within tau_r of every crease sample; it never lowers the
-// minimum scaled Jacobian (the stages before it are the same with and without it), no hex inverts, the
+// mesh's minimum scaled Jacobian (measured just before and after it), no hex inverts, the
 // interface stays within the accuracy bound, and the result does not depend on the thread count.
 #include <gtest/gtest.h>
 
@@ -86,7 +86,10 @@ void expect_creases_fitted(const Run& r, const char* name) {
   EXPECT_LE(a.max, tau);
   EXPECT_LT(a.mean, 0.75 * b.mean);
   EXPECT_EQ(a.over_tau, 0);
-  EXPECT_GE(r.with.min_scaled_jacobian, r.without.min_scaled_jacobian);
+  // The fit never lowers the mesh's minimum, nor does the lift after it (the two runs' final minima are not
+  // comparable: the lift starts from different meshes).
+  EXPECT_GE(r.with.crease_fit.min_scaled_jacobian_after, r.with.crease_fit.min_scaled_jacobian_before);
+  EXPECT_GE(r.with.min_scaled_jacobian, r.with.crease_fit.min_scaled_jacobian_after);
   EXPECT_EQ(r.with.inverted, 0);
   EXPECT_LE(r.with.max_distance_mesh_to_surface, std::max(tau, r.without.max_distance_mesh_to_surface));
 }

@@ -63,15 +63,12 @@ TEST(FeaturePreservation, FandiskCreasesLieOnInterfaceEdges) {
   const auto dir = testing::shared_meshes_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/data/meshes is not present";
   ReadNotes notes;
-  // Measured at level 6 with hanging nodes: max 0.96 tau_r, mean 0.32 tau_r (without the crease fit,
-  // smooth/crease_fit.h: max 2.02, mean 0.61; the exact gate of the capture refuses most whole-chain moves). The
-  // acceptance bound: tau_r. With the default's templates the smoothing takes another path (the vertices that were
-  // hanging nodes and masters move): max 1.32 tau_r, 13 of 3,961 samples beyond tau_r, mean 0.33 (spec/smoothing.md:
-  // the largest distance swings with the smoothing path, 0.85 / 1.44 / 0.96 tau_r after 0 / 3 / 10 steps with
-  // hanging nodes); held to 1.5 tau_r and 1 % of the samples until the crease fit can capture them (issue 21).
+  // Measured at level 6 (spec/smoothing.md has the history): with hanging nodes max 0.955 tau_r, mean 0.318; with
+  // the default's templates max 0.882, mean 0.318 (without the crease fit, smooth/crease_fit.h: max 2.03, mean 0.62).
+  // The acceptance bound: tau_r, every sample, in both modes.
   const SurfaceMesh fandisk = read_surface((dir / "fandisk.obj").string(), notes);
   expect_creases_kept("fandisk", fandisk, 6, 1, TransitionMode::Hanging);
-  expect_creases_kept("fandisk", fandisk, 6, 1.5, TransitionMode::Auto, 0.01);
+  expect_creases_kept("fandisk", fandisk, 6, 1, TransitionMode::Auto);
 }
 
 // The grid search of the crease measurement returns the brute-force nearest interface edge, near the interface
