@@ -100,9 +100,25 @@ class Optimiser {
   void classify(const Box3& domain, const InterfaceSet& iface, const std::vector<FeatureTag>& tags) {
     const size_t n = m_.vertices.size();
     role_.assign(n, kVolume);
-    const std::vector<char> pinned = pinned_vertices(m_, domain);
+    const std::vector<Pin> pins = pin_reasons(m_, domain);
+    std::vector<char> constrained(n, 0);  // hanging nodes and masters: stay even on the box
+    for (const HangingNode& h : m_.hanging) {
+      constrained[h.vertex] = 1;
+      for (int k = 0; k < h.kind; ++k) constrained[h.masters[k]] = 1;
+    }
+    fixed_axes_.assign(n, 0);
     for (size_t v = 0; v < n; ++v) {
-      if (pinned[v]) role_[v] = kStays;
+      if (pins[v] == Pin::Box && !constrained[v] && iface.vertex_object[v] < 0) {
+        // A box vertex slides in its box face (one plane) or along its box edge (two); a box corner stays.
+        uint8_t on = 0;
+        for (int a = 0; a < 3; ++a)
+          if (m_.vertices[v][a] == domain.lo[a] || m_.vertices[v][a] == domain.hi[a]) on |= uint8_t(1u << a);
+        if (on != 7) {
+          fixed_axes_[v] = on;
+          continue;  // kVolume
+        }
+      }
+      if (pins[v] != Pin::None) role_[v] = kStays;
       if (role_[v] == kStays || iface.vertex_object[v] < 0) continue;
       const int object = iface.vertex_object[v];
       const bool smooth = tags.empty() || tags[v] == FeatureTag::Smooth;
@@ -168,7 +184,11 @@ class Optimiser {
   }
 
   Vec3 place(uint32_t v, const Vec3& p) const {
-    return role_[v] >= 0 ? project_onto_surface(surfaces_, role_[v], p) : p;
+    if (role_[v] >= 0) return project_onto_surface(surfaces_, role_[v], p);
+    Vec3 q = p;
+    for (int a = 0; a < 3; ++a)
+      if (fixed_axes_[v] & (1u << a)) q[a] = m_.vertices[v][a];  // its box plane, exactly
+    return q;
   }
 
   // The best pattern-search position for v (largest step first; the first step length with an improving
@@ -306,6 +326,7 @@ class Optimiser {
   OptimiseStats& stats_;
   std::vector<uint32_t> start_, items_;  // CSR: the hexes around each vertex
   std::vector<int32_t> role_;
+  std::vector<uint8_t> fixed_axes_;  // per vertex: bit a set when it lies on a box plane normal to axis a
   const std::vector<FeatureCurves>& curves_;
   std::vector<uint32_t> guarded_;  // ascending: crease vertices, kept from moving away from the creases
 };

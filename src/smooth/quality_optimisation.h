@@ -13,8 +13,9 @@
 // order-free, but fandisk level 6 stopped at 0.224 against 0.309 and took twice as long.)
 //
 // Which vertices move: volume vertices freely; smooth interface vertices (tag Smooth) are projected back onto their
-// object's surface after the move (the interface keeps conforming); domain-box vertices, tagged feature vertices,
-// hanging nodes and their masters stay where they are (so I-VOL, the features and I-HANG are untouched).
+// object's surface after the move (the interface keeps conforming); domain-box vertices within their box face or
+// along their box edge (their plane coordinates kept exactly, so I-VOL holds); box corners, tagged feature
+// vertices, hanging nodes and their masters stay where they are (so the features and I-HANG are untouched).
 //
 // Arithmetic: positions and the objective in floating point; the validity gate exact. Deterministic and
 // independent of the thread count (sequential over a sorted list), but the order follows hex and vertex numbers,

@@ -22,8 +22,8 @@ namespace hexref {
 namespace {
 
 // An n^3 grid of unit cubes over [0, n]^3 whose vertices are moved by up to `shake` in each coordinate that does
-// not put them on a box face (a fixed pseudo-random sequence): the box vertices, pinned, hold distorted hexes
-// that the interior vertices can only balance. Every hex stays valid (checked by the caller).
+// not put them on a box face (a fixed pseudo-random sequence; box vertices stay on their planes, box corners
+// where they are). Every hex stays valid (checked by the caller).
 HexMesh shaken_grid(int n, double shake) {
   HexMesh m;
   uint32_t seed = 7;
@@ -53,8 +53,9 @@ bool every_hex_certified(const HexMesh& m) {
 }
 
 // The lift's guarantees where the sweeps have converged (a sweep moved nothing) on a grid whose pinned box
-// vertices hold distorted hexes: it never lowers the minimum, every hex stays certified, the box stays.
-TEST(Lift, NeverLowersTheMinimumNorMovesTheBox) {
+// vertices hold distorted hexes: it never lowers the minimum, every hex stays certified, box vertices stay on
+// their planes (sliding within their face or along their edge) and box corners stay.
+TEST(Lift, NeverLowersTheMinimumAndKeepsTheBox) {
   const int n = 3;
   const Box3 domain{{0, 0, 0}, {double(n), double(n), double(n)}};
   HexMesh m = shaken_grid(n, 0.3);
@@ -81,11 +82,15 @@ TEST(Lift, NeverLowersTheMinimumNorMovesTheBox) {
   EXPECT_GE(ls.min_scaled_jacobian_after, ls.min_scaled_jacobian_before);
   EXPECT_GT(ls.moves_kept, 0);  // it works on the plateau the sweeps left (measured: 3 moves)
   EXPECT_TRUE(every_hex_certified(m));
+  int slid = 0;  // box vertices moved within their face or along their edge
   for (size_t v = 0; v < m.vertices.size(); ++v) {
     const Vec3& p = converged.vertices[v];
-    const bool on_box = p.x == 0 || p.y == 0 || p.z == 0 || p.x == n || p.y == n || p.z == n;
-    if (on_box) EXPECT_EQ(m.vertices[v], p) << "vertex " << v;
+    for (int a = 0; a < 3; ++a)
+      if (p[a] == 0 || p[a] == n) EXPECT_EQ(m.vertices[v][a], p[a]) << "vertex " << v << " left its box plane";
+    slid += !(m.vertices[v] == p) && (p.x == 0 || p.y == 0 || p.z == 0 || p.x == n || p.y == n || p.z == n);
   }
+  EXPECT_EQ(m.vertices[0], converged.vertices[0]);  // a box corner
+  std::printf("box vertices slid: %d\n", slid);
 }
 
 TEST(Lift, OffLeavesTheMeshAlone) {
