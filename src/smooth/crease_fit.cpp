@@ -108,6 +108,7 @@ class CreaseFit {
     return out;
   }
 
+  const Csr& hexes_around() const { return hexes_; }
   double max_condition() const { return max_condition_; }
   double max_edge_ratio() const { return max_edge_ratio_; }
 
@@ -298,7 +299,7 @@ void fit_creases(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface, c
       OptimiseOptions capped = optimise;
       capped.max_condition = fit.max_condition(), capped.max_edge_ratio = fit.max_edge_ratio();
       OptimiseStats again;
-      optimise_worst_hexes(mesh, domain, iface, tags, surfaces, capped, again, curves, focus);
+      optimise_worst_hexes(mesh, domain, iface, tags, surfaces, capped, again, curves, focus, &fit.hexes_around());
       stats.optimiser_moves += again.moves_kept;
       fit.refresh(before);
     }

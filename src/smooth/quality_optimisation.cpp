@@ -22,9 +22,10 @@ class Optimiser {
  public:
   Optimiser(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface, const std::vector<FeatureTag>& tags,
             const SurfaceIndex& surfaces, const OptimiseOptions& options, OptimiseStats& stats,
-            const std::vector<FeatureCurves>& curves)
-      : m_(mesh), surfaces_(surfaces), options_(options), stats_(stats), curves_(curves) {
-    build_vertex_hexes();
+            const std::vector<FeatureCurves>& curves, const Csr* around)
+      : m_(mesh), surfaces_(surfaces), options_(options), stats_(stats),
+        own_(around ? Csr{} : vertex_hexes(mesh)), start_((around ? *around : own_).start),
+        items_((around ? *around : own_).items), curves_(curves) {
     classify(domain, iface, tags);
   }
 
@@ -91,12 +92,6 @@ class Optimiser {
   }
 
  private:
-  void build_vertex_hexes() {
-    Csr around = vertex_hexes(m_);
-    start_ = std::move(around.start);
-    items_ = std::move(around.items);
-  }
-
   void classify(const Box3& domain, const InterfaceSet& iface, const std::vector<FeatureTag>& tags) {
     const size_t n = m_.vertices.size();
     role_.assign(n, kVolume);
@@ -324,7 +319,9 @@ class Optimiser {
   const SurfaceIndex& surfaces_;
   const OptimiseOptions& options_;
   OptimiseStats& stats_;
-  std::vector<uint32_t> start_, items_;  // CSR: the hexes around each vertex
+  const Csr own_;  // empty when the caller gave the hexes around each vertex
+  const std::vector<uint32_t>& start_;  // CSR: the hexes around each vertex
+  const std::vector<uint32_t>& items_;
   std::vector<int32_t> role_;
   std::vector<uint8_t> fixed_axes_;  // per vertex: bit a set when it lies on a box plane normal to axis a
   const std::vector<FeatureCurves>& curves_;
@@ -337,9 +334,9 @@ class Optimiser {
 void optimise_worst_hexes(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface,
                           const std::vector<FeatureTag>& tags, const SurfaceIndex& surfaces, const OptimiseOptions& options,
                           OptimiseStats& stats, const std::vector<FeatureCurves>& curves,
-                          const std::vector<char>& focus) {
+                          const std::vector<char>& focus, const Csr* around) {
   if (focus.empty()) stats.min_scaled_jacobian_before = minimum_scaled_jacobian(mesh);
-  if (options.sweeps > 0) Optimiser(mesh, domain, iface, tags, surfaces, options, stats, curves).run(focus);
+  if (options.sweeps > 0) Optimiser(mesh, domain, iface, tags, surfaces, options, stats, curves, around).run(focus);
   if (focus.empty()) stats.min_scaled_jacobian_after = minimum_scaled_jacobian(mesh);
 }
 
@@ -357,7 +354,7 @@ void lift_minimum(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface, 
       shape.max_edge_ratio = std::max(shape.max_edge_ratio, edge_ratio(x));
     }
     OptimiseStats unused;
-    Optimiser(mesh, domain, iface, tags, surfaces, shape, unused, curves).lift(options, stats);
+    Optimiser(mesh, domain, iface, tags, surfaces, shape, unused, curves, nullptr).lift(options, stats);
   }
   stats.min_scaled_jacobian_after = minimum_scaled_jacobian(mesh);
 }

@@ -29,6 +29,7 @@
 #include "features/feature_detection.h"
 #include "features/interface_quads.h"
 #include "octree/surface_index.h"
+#include "smooth/csr.h"
 
 namespace hexref {
 
@@ -71,11 +72,12 @@ struct LiftStats {
 // curves (per object, or empty): with them an Edge-tagged vertex (a crease vertex) may move too, projected onto
 // its surface like a smooth vertex, but only to where it is not farther from the input's creases than before
 // (so the crease fit's work is kept); without them it stays. focus (per hex, or empty: all): only the flagged
-// hexes below the target are worked on (and the stats' minima are not measured).
+// hexes below the target are worked on (and the stats' minima are not measured). around (or null: built here): the
+// hexes around each vertex of this mesh (a caller that calls it again and again builds them once).
 void optimise_worst_hexes(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface,
                           const std::vector<FeatureTag>& tags, const SurfaceIndex& surfaces, const OptimiseOptions& options,
                           OptimiseStats& stats, const std::vector<FeatureCurves>& curves = {},
-                          const std::vector<char>& focus = {});
+                          const std::vector<char>& focus = {}, const Csr* around = nullptr);
 
 // curves as above (crease vertices move only where they are not farther from the creases).
 void lift_minimum(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface, const std::vector<FeatureTag>& tags,
