@@ -10,9 +10,15 @@ namespace hexref {
 
 namespace {
 
-const char* holding(uint32_t v, Pin pin, const InterfaceSet& iface, const std::vector<FeatureTag>& tags) {
+const char* holding(const HexMesh& mesh, const Box3& domain, uint32_t v, Pin pin, const InterfaceSet& iface,
+                    const std::vector<FeatureTag>& tags) {
   switch (pin) {
-    case Pin::Box: return "box";
+    case Pin::Box: {
+      int planes = 0;
+      for (int a = 0; a < 3; ++a)
+        planes += mesh.vertices[v][a] == domain.lo[a] || mesh.vertices[v][a] == domain.hi[a];
+      return planes == 3 ? "box corner" : planes == 2 ? "box edge" : "box face";
+    }
     case Pin::Hanging: return "hanging";
     case Pin::Master: return "master";
     default: break;
@@ -29,7 +35,7 @@ const char* holding(uint32_t v, Pin pin, const InterfaceSet& iface, const std::v
 
 std::string WorstHex::summary() const {
   if (hex < 0) return "no hexes";
-  static const char* const kOrder[] = {"box", "hanging", "master", "corner", "crease", "interface", "free"};
+  static const char* const kOrder[] = {"box corner", "box edge", "box face", "hanging", "master", "corner", "crease", "interface", "free"};
   std::string out;
   for (const char* kind : kOrder) {
     int n = 0;
@@ -51,7 +57,7 @@ WorstHex diagnose_worst_hex(const HexMesh& mesh, const Box3& domain, const Inter
   Vec3 sum{0, 0, 0};
   for (int k = 0; k < 8; ++k) {
     w.vertices[k] = h[k];
-    w.held_by[k] = holding(h[k], pins[h[k]], iface, tags);
+    w.held_by[k] = holding(mesh, domain, h[k], pins[h[k]], iface, tags);
     sum = sum + mesh.vertices[h[k]];
   }
   w.centre = (1.0 / 8) * sum;

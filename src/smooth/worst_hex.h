@@ -1,8 +1,10 @@
 // What holds the worst hex (issue 21: where the optimisation cannot lift the minimum, say which limit holds): the
 // hex of the smallest scaled Jacobian and, for each of its corners, why the position post-processing after
-// smoothing (quality_optimisation.h) keeps it or how it may move. The rules are the optimiser's: pinned vertices
-// (smooth/pinned_vertices.h, pin_reasons: the box planes, hanging nodes and their masters) stay; an interface vertex moves on
-// its surface, a crease vertex along its crease, a feature corner stays; every other vertex is free.
+// smoothing (quality_optimisation.h) keeps it or how it may move. The rules are the optimiser's: a box vertex
+// slides in its box face or along its box edge and a box corner stays (a box vertex that is a hanging node or a
+// master stays too: named by the box, which pin_reasons puts first); hanging nodes and their masters stay; an
+// interface vertex moves on its surface, a crease vertex along its crease, a feature corner stays; every other
+// vertex is free.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -21,8 +23,9 @@ struct WorstHex {
   int region = 0, level = 0;
   Vec3 centre{};
   std::array<uint32_t, 8> vertices{};
-  std::array<const char*, 8> held_by{};  // "box", "hanging", "master", "corner", "crease", "interface", "free"
-  std::string summary() const;           // e.g. "2 box, 3 interface, 3 free"
+  // "box corner", "box edge", "box face", "hanging", "master", "corner", "crease", "interface", "free"
+  std::array<const char*, 8> held_by{};
+  std::string summary() const;  // e.g. "2 box face, 3 interface, 3 free"
 };
 
 // tags: per vertex, or empty (features off: interface vertices count as "interface").

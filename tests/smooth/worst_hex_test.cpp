@@ -54,8 +54,9 @@ TEST(WorstHex, FindsTheSmallestScaledJacobianAndNamesWhatHoldsEachCorner) {
     const uint32_t v = w.vertices[k];
     EXPECT_EQ(v, m.hexes[w.hex][k]);
     const Vec3 p = m.vertices[v];
-    const bool on_box = p.x == 0 || p.x == 2 || p.y == 0 || p.y == 1 || p.z == 0 || p.z == 1;
-    const char* expected = on_box ? "box" : v == moved ? "crease" : v == master ? "master" : "free";
+    const int planes = (p.x == 0 || p.x == 2) + (p.y == 0 || p.y == 1) + (p.z == 0 || p.z == 1);
+    const char* box = planes == 3 ? "box corner" : planes == 2 ? "box edge" : "box face";
+    const char* expected = planes ? box : v == moved ? "crease" : v == master ? "master" : "free";
     EXPECT_STREQ(w.held_by[k], expected) << "corner " << k << " vertex " << v;
   }
   EXPECT_NE(w.summary().find("crease"), std::string::npos) << w.summary();
