@@ -10,20 +10,29 @@
 
 namespace hexref {
 
-// Why a vertex is pinned; the first that applies, in this order (reports name it: smooth/worst_hex.h).
+// The box planes p lies on: bit a set when p[a] is the box's lower or upper bound (exact comparisons). 7: a box
+// corner, two bits: a box edge, one: a box face.
+inline uint8_t box_planes(const Vec3& p, const Box3& domain) {
+  uint8_t on = 0;
+  for (int a = 0; a < 3; ++a)
+    if (p[a] == domain.lo[a] || p[a] == domain.hi[a]) on |= uint8_t(1u << a);
+  return on;
+}
+
+// Why a vertex is pinned; the last that applies wins, in this order: Box, Master, Hanging (so a hanging node or
+// master on the box is named by its constraint, which keeps it even where a box vertex may slide; reports name
+// it: smooth/worst_hex.h).
 enum class Pin : uint8_t { None, Box, Hanging, Master, Unused };
 
 inline std::vector<Pin> pin_reasons(const HexMesh& mesh, const Box3& domain) {
   std::vector<Pin> pin(mesh.vertices.size(), Pin::Unused);
   for (const Hex& h : mesh.hexes)
     for (uint32_t v : h) pin[v] = Pin::None;
-  for (const HangingNode& h : mesh.hanging)
-    for (int k = 0; k < h.kind; ++k)
-      if (pin[h.masters[k]] != Pin::Box) pin[h.masters[k]] = Pin::Master;
-  for (const HangingNode& h : mesh.hanging) pin[h.vertex] = Pin::Hanging;
   for (size_t v = 0; v < mesh.vertices.size(); ++v)
-    for (int a = 0; a < 3; ++a)
-      if (mesh.vertices[v][a] == domain.lo[a] || mesh.vertices[v][a] == domain.hi[a]) pin[v] = Pin::Box;
+    if (box_planes(mesh.vertices[v], domain)) pin[v] = Pin::Box;
+  for (const HangingNode& h : mesh.hanging)
+    for (int k = 0; k < h.kind; ++k) pin[h.masters[k]] = Pin::Master;
+  for (const HangingNode& h : mesh.hanging) pin[h.vertex] = Pin::Hanging;
   return pin;
 }
 

@@ -96,18 +96,11 @@ class Optimiser {
     const size_t n = m_.vertices.size();
     role_.assign(n, kVolume);
     const std::vector<Pin> pins = pin_reasons(m_, domain);
-    std::vector<char> constrained(n, 0);  // hanging nodes and masters: stay even on the box
-    for (const HangingNode& h : m_.hanging) {
-      constrained[h.vertex] = 1;
-      for (int k = 0; k < h.kind; ++k) constrained[h.masters[k]] = 1;
-    }
     fixed_axes_.assign(n, 0);
     for (size_t v = 0; v < n; ++v) {
-      if (pins[v] == Pin::Box && !constrained[v] && iface.vertex_object[v] < 0) {
+      if (pins[v] == Pin::Box && iface.vertex_object[v] < 0) {
         // A box vertex slides in its box face (one plane) or along its box edge (two); a box corner stays.
-        uint8_t on = 0;
-        for (int a = 0; a < 3; ++a)
-          if (m_.vertices[v][a] == domain.lo[a] || m_.vertices[v][a] == domain.hi[a]) on |= uint8_t(1u << a);
+        const uint8_t on = box_planes(m_.vertices[v], domain);
         if (on != 7) {
           fixed_axes_[v] = on;
           continue;  // kVolume
@@ -196,13 +189,7 @@ class Optimiser {
     const double h = mean_edge_length(v);
     if (!(h > 0)) return 0;
     std::vector<Vec3> directions = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-    Vec3 gradient;
-    const double eps = 1e-4 * h;
-    for (int a = 0; a < 3; ++a) {
-      Vec3 d;
-      d[a] = eps;
-      gradient[a] = (hex_quality_with(worst_hex, v, start + d) - hex_quality_with(worst_hex, v, start - d)) / (2 * eps);
-    }
+    const Vec3 gradient = quality_gradient(worst_hex, v, start, 1e-4 * h);
     if (norm(gradient) > 0) directions.push_back((1.0 / norm(gradient)) * gradient);
     double best = f0;
     const bool guarded = std::binary_search(guarded_.begin(), guarded_.end(), v);
@@ -349,9 +336,9 @@ void lift_minimum(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface, 
     // ratio before the lift (or its own, when higher).
     OptimiseOptions shape;
     for (size_t e = 0; e < mesh.hexes.size(); ++e) {
-      const HexPoints x = hex_points(mesh, e);
-      shape.max_condition = std::max(shape.max_condition, condition_number(x));
-      shape.max_edge_ratio = std::max(shape.max_edge_ratio, edge_ratio(x));
+      const HexShape s = hex_shape(hex_points(mesh, e));
+      shape.max_condition = std::max(shape.max_condition, s.condition);
+      shape.max_edge_ratio = std::max(shape.max_edge_ratio, s.edge_ratio);
     }
     OptimiseStats unused;
     Optimiser(mesh, domain, iface, tags, surfaces, shape, unused, curves, nullptr).lift(options, stats);

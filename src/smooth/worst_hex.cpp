@@ -14,10 +14,8 @@ const char* holding(const HexMesh& mesh, const Box3& domain, uint32_t v, Pin pin
                     const std::vector<FeatureTag>& tags) {
   switch (pin) {
     case Pin::Box: {
-      int planes = 0;
-      for (int a = 0; a < 3; ++a)
-        planes += mesh.vertices[v][a] == domain.lo[a] || mesh.vertices[v][a] == domain.hi[a];
-      return planes == 3 ? "box corner" : planes == 2 ? "box edge" : "box face";
+      const uint8_t on = box_planes(mesh.vertices[v], domain);
+      return on == 7 ? "box corner" : (on & (on - 1)) ? "box edge" : "box face";
     }
     case Pin::Hanging: return "hanging";
     case Pin::Master: return "master";

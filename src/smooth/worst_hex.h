@@ -1,8 +1,8 @@
 // What holds the worst hex (issue 21: where the optimisation cannot lift the minimum, say which limit holds): the
 // hex of the smallest scaled Jacobian and, for each of its corners, why the position post-processing after
 // smoothing (quality_optimisation.h) keeps it or how it may move. The rules are the optimiser's: a box vertex
-// slides in its box face or along its box edge and a box corner stays (a box vertex that is a hanging node or a
-// master stays too: named by the box, which pin_reasons puts first); hanging nodes and their masters stay; an
+// slides in its box face or along its box edge and a box corner stays; hanging nodes and their masters stay
+// (on the box too, where pin_reasons names them by their constraint); an
 // interface vertex moves on its surface, a crease vertex along its crease, a feature corner stays; every other
 // vertex is free.
 #pragma once

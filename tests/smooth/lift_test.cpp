@@ -109,12 +109,10 @@ TEST(Lift, OffLeavesTheMeshAlone) {
   for (size_t v = 0; v < m.vertices.size(); ++v) EXPECT_EQ(m.vertices[v], before.vertices[v]);
 }
 
+// The CLI's default domain (input/domain.h).
 PipelineInput pipeline_input(const std::string& name, const SurfaceMesh& surface) {
   const LoadedInput loaded = prepare_objects({{name, surface}});
-  const Box3 b = domain_from_margin(loaded.objects, 0.1);
-  const Vec3 c = 0.5 * (b.lo + b.hi);
-  const double h = 0.5 * b.longest_side();
-  return make_pipeline_input(loaded, Box3{c - Vec3{h, h, h}, c + Vec3{h, h, h}});
+  return make_pipeline_input(loaded, choose_domain(loaded.objects, std::nullopt, 0.1));
 }
 
 TEST(Lift, BundledExamplesNeverLowerTheMinimumAndTheTorusRises) {

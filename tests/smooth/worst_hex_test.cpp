@@ -56,13 +56,15 @@ TEST(WorstHex, FindsTheSmallestScaledJacobianAndNamesWhatHoldsEachCorner) {
     const Vec3 p = m.vertices[v];
     const int planes = (p.x == 0 || p.x == 2) + (p.y == 0 || p.y == 1) + (p.z == 0 || p.z == 1);
     const char* box = planes == 3 ? "box corner" : planes == 2 ? "box edge" : "box face";
-    const char* expected = planes ? box : v == moved ? "crease" : v == master ? "master" : "free";
+    // The masters (1 and 4, both on the box) are named by their constraint: box vertices may slide, they may not.
+    const char* expected = v == master || v == 4 ? "master" : planes ? box : v == moved ? "crease" : "free";
     EXPECT_STREQ(w.held_by[k], expected) << "corner " << k << " vertex " << v;
   }
   EXPECT_NE(w.summary().find("crease"), std::string::npos) << w.summary();
 }
 
-// The optimiser's pins come first: the same interior vertex as a hanging node's master is "master", not "crease".
+// The optimiser's pins come first: the same interior vertex as a hanging node's master is "master", not "crease";
+// its other master, on the box, is "master" too.
 TEST(WorstHex, APinnedVertexIsNamedByItsPin) {
   HexMesh m = two_cubes();
   const uint32_t moved = 10;
@@ -75,7 +77,7 @@ TEST(WorstHex, APinnedVertexIsNamedByItsPin) {
   const WorstHex w = diagnose_worst_hex(m, Box3{{0, 0, 0}, {2, 1, 1}}, iface, tags);
   int masters = 0;
   for (int k = 0; k < 8; ++k) masters += std::strcmp(w.held_by[k], "master") == 0;
-  EXPECT_EQ(masters, 1) << w.summary();
+  EXPECT_EQ(masters, 2) << w.summary();
 }
 
 TEST(WorstHex, NoHexesIsNoWorstHex) {
