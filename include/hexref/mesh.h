@@ -47,7 +47,8 @@ struct MeshOptions {
   double merge_angle = -1;       // degrees; < 0: no boundary cell merging
   bool merge_interior = false;
   double cut_clamp = 0.25;
-  int extra_levels = 2;
+  int extra_levels = 2;          // how many levels deeper a boundary cell may go than the requested levels
+  bool local_refinement = true;  // only the surfaces concerned go deeper (false: the whole mesh)
   bool split_tunnels = false;
   bool topology_raise = true;
   bool thin_part_repair = true;

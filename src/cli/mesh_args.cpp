@@ -47,7 +47,8 @@ const std::vector<OptionSpec> kMeshOptions = with_level_set_options({
     {"--time-limit", true, "stop with error time-limit (exit 3), nothing written, after this many seconds"},
     {"--msh-version", true, "4.1 (default) | 2.2 for .msh output"},
     {"--cut-clamp", true, "cut points stay in [c, 1-c] of their cell edge (default 0.25)"},
-    {"--extra-levels", true, "levels a run may add when two surfaces share a cell (default 2)"},
+    {"--extra-levels", true, "levels a boundary cell may go deeper when two surfaces share a cell or a topology differs (default 2)"},
+    {"--global-raise", false, "go deeper with the whole mesh instead of only the surfaces concerned (the behaviour before local refinement)"},
     {"--split-tunnels", false, "S38 literally: while tunnel cells remain, mesh one level deeper (within --extra-levels)"},
     {"--no-topology-raise", false, "do not mesh one level deeper (within --extra-levels) when an interface's topology differs from its surface's"},
     {"--no-thin-part-repair", false, "when an interface's topology still differs at the deepest level, do not snap corners into parts thinner than a cell"},
@@ -100,6 +101,7 @@ MeshOptions mesh_options(const Args& args) {
   o.extra_levels = args.integer("--extra-levels", 2);
   o.split_tunnels = args.has("--split-tunnels");
   o.topology_raise = !args.has("--no-topology-raise");
+  o.local_refinement = !args.has("--global-raise");
   o.thin_part_repair = !args.has("--no-thin-part-repair");
   o.final_split.merge_interior = args.has("--merge-interior");
   o.snap_factor = args.number("--snap-factor", 1.0);

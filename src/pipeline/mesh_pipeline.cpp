@@ -19,6 +19,7 @@
 #include "octree/triangle_octree.h"
 #include "quality/hex_volume.h"
 #include "quality/jacobian.h"
+#include "subdivide/local_refinement.h"
 
 namespace hexref {
 
@@ -120,7 +121,7 @@ void measure_volumes(const PipelineInput& input, MeshResult& result) {
 
 // What an attempt of the subdivision loop leaves in the result, to come back to it.
 struct SavedAttempt {
-  int extra = 0;
+  RefinementRequests raise;
   HexMesh mesh;
   CellTreeStats tree;
   ClassificationStats classification;
@@ -128,8 +129,8 @@ struct SavedAttempt {
   ThinPartsResult thin_parts;
 };
 
-SavedAttempt save_attempt(MeshResult& r, int extra) {
-  return {extra, std::move(r.mesh), r.tree, r.classification, r.final_split, r.thin_parts};
+SavedAttempt save_attempt(MeshResult& r, const RefinementRequests& raise) {
+  return {raise, std::move(r.mesh), r.tree, r.classification, r.final_split, r.thin_parts};
 }
 
 void restore_attempt(SavedAttempt&& a, MeshResult& r) {
@@ -151,7 +152,7 @@ void repair_thin_parts(const PipelineInput& input, const CellTree& tree, const S
                        const CornerField& corners, FinalSplitOptions split_options, bool repair, MeshResult& result) {
   const std::vector<ThinEdge> thin = find_thin_edges(tree, surfaces, corners);
   // The thin edges of this level; the attempts of a deeper level that failed stay listed.
-  static_cast<ThinParts&>(result.thin_parts) = summarize_thin_parts(thin, tree.lattice(), tree.leaf_level());
+  static_cast<ThinParts&>(result.thin_parts) = summarize_thin_parts(thin, tree.lattice(), tree.stats().finest_boundary_level());
   result.thin_parts.diagnosed = true;
   if (!repair) return;
   std::vector<ThinEdge> walls, gaps;
@@ -173,6 +174,57 @@ void repair_thin_parts(const PipelineInput& input, const CellTree& tree, const S
     result.thin_parts.repaired = true;
     return;
   }
+}
+
+// Two surfaces pass through one cell: the boundary cells there go one level deeper (the whole run when the
+// refinement is not local), unless that exceeds the budget.
+bool raise_where_too_close(RefinementRequests& raise, const SurfacesTooClose& e, bool local, int levels,
+                           int extra_levels) {
+  if (!local) {
+    if (raise.everywhere >= extra_levels) return false;
+    ++raise.everywhere;
+    return true;
+  }
+  const int extra = e.level - (levels - 1) + 1;  // a leaf at tree level l makes elements of level l + 1
+  if (extra > extra_levels) return false;
+  raise.spots.push_back({e.cell, extra});
+  return true;
+}
+
+// The objects (0-based) whose interface is not a closed 2-manifold of their surface's Euler characteristic;
+// every object when the report names none.
+std::vector<int> objects_with_wrong_topology(const std::vector<InterfaceTopology>& topology,
+                                             const std::vector<int64_t>& euler) {
+  std::vector<int> out;
+  for (const InterfaceTopology& t : topology)
+    if (!t.manifold || t.object >= static_cast<int>(euler.size()) || t.euler != euler[t.object]) out.push_back(t.object);
+  if (out.empty())
+    for (int k = 0; k < static_cast<int>(euler.size()); ++k) out.push_back(k);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+// The requests with each of these objects one level deeper where the budget allows (the whole run when the
+// refinement is not local).
+RefinementRequests raise_objects(const RefinementRequests& raise, const std::vector<int>& objects, bool local,
+                                 int extra_levels) {
+  RefinementRequests next = raise;
+  if (!local) {
+    if (next.everywhere < extra_levels) ++next.everywhere;
+    return next;
+  }
+  for (int k : objects)
+    if (k < static_cast<int>(next.object.size()) && next.object_extra(k) < extra_levels)
+      next.object[k] = next.object_extra(k) + 1;
+  next.normalise();
+  return next;
+}
+
+std::string object_list(const std::vector<int>& objects) {
+  std::string s = objects.size() == 1 ? "object " : "objects ";
+  for (size_t i = 0; i < objects.size(); ++i) s += (i ? ", " : "") + std::to_string(objects[i] + 1);
+  return s;
 }
 
 // The levels per block of a hex scaffold. A lattice edge is at most the longest block edge over 2^l (a lattice line
@@ -258,26 +310,36 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
   for (int k = 0; k < surfaces.objects(); ++k) result.parent_region.push_back(surfaces.parent_region(k + 1));
   clock.lap("octree");
 
-  // S38: when two surfaces pass through one leaf, split further; the cut-cell construction needs every cut
-  // face between cells of one level, so the whole mesh goes one level deeper (at most extra_levels times).
-  // When the thin-part repair fails at the deepest level, the shallower levels raised for I-IFACE are made again
-  // with it, deepest first (a repair can succeed where a finer lattice samples a wall in a worse pattern); the
-  // deepest attempt stays the result when none succeeds.
-  std::vector<int> raised_for_topology;
+  // S38: the cells are "recursively subdivided till they fall into the basic cases". When two surfaces pass
+  // through one leaf, when a piece stays inverted, or when an object's interface has the wrong topology, the
+  // boundary cells concerned go one level deeper (each at most extra_levels times; local_refinement.h: on the
+  // cuboid with adaptive splitting only where asked, carried along the surface bands it starts in; else the
+  // whole run). When the thin-part repair fails at the deepest level, the shallower attempts raised for I-IFACE
+  // are made again with it, deepest first (a repair can succeed where a finer lattice samples a wall in a worse
+  // pattern); the deepest attempt stays the result when none succeeds.
+  const bool local = options.local_refinement && !input.scaffold && options.split == SplitMode::Adaptive;
+  RefinementRequests raise;
+  raise.object.assign(input.objects.size(), 0);
+  std::vector<RefinementRequests> raised_for_topology;
   std::optional<SavedAttempt> deepest;
-  for (int extra = 0;; ++extra) {
-    const int attempt_levels = levels + extra;
-    check_memory_estimate(estimate_resources(meshes, input.domain, attempt_levels, options.split), options.max_memory);
+  for (;;) {
+    const int attempt_levels = levels + raise.deepest();
+    check_memory_estimate(estimate_resources(meshes, input.domain, levels + raise.everywhere, options.split),
+                          options.max_memory);
     const Lattice lattice =
         input.scaffold ? Lattice(*input.scaffold, input.domain, block_levels(*input.scaffold, longest, attempt_levels))
                        : Lattice(input.domain, attempt_levels);
     result.scaffold_blocks = static_cast<int>(lattice.blocks());
     result.block_levels = lattice.levels();
     say("subdivision (" + std::to_string(attempt_levels) + " levels" +
+        (raise.local() ? " where refined, " + std::to_string(levels + raise.everywhere) + " elsewhere" : std::string()) +
         (input.scaffold ? ", " + std::to_string(lattice.levels()) + " per scaffold block" : std::string()) + ")");
-    CellTree tree(lattice, options.split, [&](uint32_t block, LatticeIndex lo, LatticeIndex hi) {
-      return surfaces.any_meets_box(lattice.cell_bounds(block, lo, hi));
-    });
+    CellTree tree(
+        lattice, options.split,
+        [&](uint32_t block, LatticeIndex lo, LatticeIndex hi) {
+          return surfaces.any_meets_box(lattice.cell_bounds(block, lo, hi));
+        },
+        raise.local() ? boundary_depth_function(raise, surfaces, lattice, levels) : CellTree::DepthFunction());
     clock.lap("subdivision");
     // Conforming transitions (spec/transitions.md): templates placed on the final tree, which they may refine.
     transition::TransitionPlan transitions;
@@ -292,16 +354,18 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
       clock.lap("transitions");
     }
     result.tree = tree.stats();
-    // The tree's counts give the estimate again; on a scaffold only they are right (resource_estimate.h).
+    // The tree's counts give the estimate again; on a scaffold, or refined locally, only they are right
+    // (resource_estimate.h).
     auto from_tree = [&](int deeper) {
       return estimate_from_tree(attempt_levels, double(result.tree.leaves), double(result.tree.boundary_leaves),
                                 triangles, deeper);
     };
     result.tree_estimate = from_tree(0);
-    if (input.scaffold) check_memory_estimate(result.tree_estimate, options.max_memory);
-    auto deeper_fits = [&] {
-      const double bytes = input.scaffold ? from_tree(1).bytes
-                                          : estimate_resources(meshes, input.domain, attempt_levels + 1, options.split).bytes;
+    if (input.scaffold || raise.local()) check_memory_estimate(result.tree_estimate, options.max_memory);
+    auto deeper_fits = [&](bool everywhere) {
+      const double bytes = input.scaffold || !everywhere
+                               ? from_tree(1).bytes
+                               : estimate_resources(meshes, input.domain, levels + raise.everywhere + 1, options.split).bytes;
       return options.max_memory == 0 || bytes <= double(options.max_memory);
     };
     say("classification");
@@ -316,68 +380,78 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
     result.final_split = {};
     try {
       result.mesh = build_final_mesh(tree, surfaces, corners, split_options, result.final_split);
-    } catch (const SurfacesTooClose&) {
+    } catch (const SurfacesTooClose& e) {
       clock.lap("final_split");
-      if (extra >= options.extra_levels) throw;
+      if (!raise_where_too_close(raise, e, local, levels, options.extra_levels)) throw;
       result.raise_reason = "two surfaces passed through one cell";
       continue;
     }
     clock.lap("final_split");
     // S38 literal: tunnel cells are split further (the whole run one level deeper, see spec/subdivision.md).
-    if (options.split_tunnels && result.final_split.tunnel_suspects > 0 && extra < options.extra_levels) {
+    if (options.split_tunnels && result.final_split.tunnel_suspects > 0 && raise.everywhere < options.extra_levels) {
       result.raise_reason = "tunnel cells remained (--split-tunnels)";
+      ++raise.everywhere;
       continue;
     }
     // S38: a cut piece no centre makes positive (a tunnel piece bent by a skewed scaffold block, measured) is not
     // a basic case at this resolution: one level deeper, while the budget and the memory limit allow.
-    if (options.topology_raise && result.final_split.inverted_pieces > 0 && extra < options.extra_levels && deeper_fits()) {
+    if (options.topology_raise && result.final_split.inverted_pieces > 0 && raise.everywhere < options.extra_levels &&
+        deeper_fits(true)) {
       result.raise_reason = std::to_string(result.final_split.inverted_pieces) + " cut piece(s) inverted at " +
                             std::to_string(attempt_levels) + " levels";
+      ++raise.everywhere;
       continue;
     }
-    // S38/S67: the cells are "recursively subdivided till they fall into the basic cases"; a handle or a part
-    // thinner than a cell closes or splits, which I-IFACE sees on the unsmoothed mesh already (smoothing does not
-    // change the combinatorics). One level deeper, when the budget and the memory limit allow.
+    // S38/S67: a handle or a part thinner than a cell closes or splits, which I-IFACE sees on the unsmoothed
+    // mesh already (smoothing does not change the combinatorics): the objects whose interface differs go one
+    // level deeper, when the budget and the memory limit allow.
     if ((options.topology_raise || options.thin_part_repair) && !input.euler.empty()) {
       std::vector<InterfaceTopology> topology;
       if (!check_interfaces(result.mesh, result.parent_region, input.euler, topology).ok()) {
-        if (!deepest && options.topology_raise && extra < options.extra_levels) {
-          if (deeper_fits()) {
-            result.raise_reason = "an interface's topology differed from its surface's (I-IFACE) at " +
-                                  std::to_string(attempt_levels) + " levels";
-            raised_for_topology.push_back(extra);
-            continue;
+        if (!deepest && options.topology_raise) {
+          const std::vector<int> failing = objects_with_wrong_topology(topology, input.euler);
+          RefinementRequests next = raise_objects(raise, failing, local, options.extra_levels);
+          if (next.deepest() != raise.deepest() || next.object != raise.object || next.everywhere != raise.everywhere) {
+            if (deeper_fits(!local)) {
+              result.raise_reason = "an interface's topology differed from its surface's (I-IFACE) at " +
+                                    std::to_string(attempt_levels) + " levels (" + object_list(failing) + ")";
+              raised_for_topology.push_back(raise);
+              raise = std::move(next);
+              continue;
+            }
+            result.raise_skipped = "I-IFACE failed at " + std::to_string(attempt_levels) +
+                                   " levels; one level deeper would exceed the memory limit";
           }
-          result.raise_skipped = "I-IFACE failed at " + std::to_string(attempt_levels) +
-                                 " levels; one level deeper would exceed the memory limit";
         }
         // No deeper level: say where parts thinner than a cell are, and try the thin-part repair.
         say("thin parts");
         repair_thin_parts(input, tree, surfaces, corners, split_options, options.thin_part_repair, result);
         clock.lap("thin_parts");
         if (options.thin_part_repair && !result.thin_parts.repaired) {
-          if (!deepest) deepest = save_attempt(result, extra);
-          if (!raised_for_topology.empty()) {  // try the next shallower level with the repair
-            const int next = raised_for_topology.back();
+          if (!deepest) deepest = save_attempt(result, raise);
+          if (!raised_for_topology.empty()) {  // try the next shallower attempt with the repair
+            raise = std::move(raised_for_topology.back());
             raised_for_topology.pop_back();
-            extra = next - 1;
             continue;
           }
-          extra = deepest->extra;
+          raise = deepest->raise;
           restore_attempt(std::move(*deepest), result);
         } else if (deepest) {
-          result.raise_reason += "; the thin-part repair failed at " + std::to_string(levels + deepest->extra) +
+          result.raise_reason += "; the thin-part repair failed at " + std::to_string(levels + deepest->raise.deepest()) +
                                  " levels and restored the topology at " + std::to_string(attempt_levels);
         }
       }
     }
-    result.levels_raised = extra;
-    if (extra > 0) {
-      const double requested = result.tolerance.requested;
-      result.tolerance = tolerance_from_levels(levels + extra, longest);
-      result.tolerance.requested = requested;
-    }
     break;
+  }
+  result.refinement = raise;
+  result.levels_raised = raise.deepest();
+  result.finest_levels = result.tree.finest_boundary_level() + 1;  // a leaf at tree level l: elements of level l+1
+  if (result.levels_raised > 0) {  // the tolerance is the coarsest boundary cell's
+    const double requested = result.tolerance.requested;
+    const int coarsest = result.tree.coarsest_boundary_level();
+    result.tolerance = tolerance_from_levels(coarsest >= 0 ? coarsest + 1 : levels + raise.everywhere, longest);
+    result.tolerance.requested = requested;
   }
 
   // S42-S57: features, then smoothing with the exact gate, on the final mesh; the invariants check its result.

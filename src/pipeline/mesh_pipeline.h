@@ -28,6 +28,7 @@
 #include "smooth/quality_optimisation.h"
 #include "subdivide/cell_tree.h"
 #include "subdivide/final_split.h"
+#include "subdivide/local_refinement.h"
 #include "subdivide/thin_parts.h"
 #include "subdivide/tolerance.h"
 #include "subdivide/vertex_classification.h"
@@ -44,7 +45,8 @@ struct MeshOptions {
   SplitMode split = SplitMode::Adaptive;
   TransitionMode transitions = TransitionMode::Auto;  // adaptive only: templates fill leaves next to finer ones
   FinalSplitOptions final_split;
-  int extra_levels = 2;      // S38: how many levels deeper a run may go when two surfaces share a cell
+  int extra_levels = 2;      // S38: how many levels deeper a boundary cell may go (two surfaces in it, topology)
+  bool local_refinement = true;  // deepen only the surface bands concerned (local_refinement.h); false: the whole run
   bool split_tunnels = false;  // S38 literal: go one level deeper while tunnel cells remain (costly)
   bool topology_raise = true;  // go one level deeper while an interface's topology differs from its surface's
   bool thin_part_repair = true;  // then, at the deepest level, snap corners into parts thinner than a cell (thin_parts.h)
@@ -99,8 +101,10 @@ struct ThinPartsResult : ThinParts {
 
 struct MeshResult {
   HexMesh mesh;
-  RoundedTolerance tolerance;   // the levels actually used (requested + levels_raised)
-  int levels_raised = 0;
+  RoundedTolerance tolerance;   // the levels of the coarsest boundary cells (requested, or deeper where all went)
+  int levels_raised = 0;        // the most levels any boundary cell went below the requested ones
+  int finest_levels = 0;        // the levels of the finest boundary cells
+  RefinementRequests refinement;  // where boundary cells went deeper (local_refinement.h)
   int scaffold_blocks = 1;      // the blocks subdivided (the cuboid: 1)
   int block_levels = 0;         // the lattice levels per block (the cuboid: tolerance.levels)
   std::string raise_reason;  // why the last raise happened

@@ -58,6 +58,20 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
   p["levels_raised"] = result.levels_raised;
   if (result.levels_raised) p["levels_raised_because"] = result.raise_reason;
   if (!result.raise_skipped.empty()) p["levels_not_raised_because"] = result.raise_skipped;
+  if (result.refinement.local()) {  // local_refinement.h: where the boundary cells went deeper
+    const RefinementRequests& r = result.refinement;
+    nlohmann::json objects = nlohmann::json::array(), spots = nlohmann::json::array();
+    for (size_t k = 0; k < r.object.size(); ++k)
+      if (r.object_extra(int(k)) > r.everywhere) objects.push_back({{"object", k + 1}, {"extra_levels", r.object_extra(int(k))}});
+    for (const RefinementRequests::Spot& spot : r.spots)
+      spots.push_back({{"cell", {vec3_json(spot.box.lo), vec3_json(spot.box.hi)}}, {"extra_levels", spot.extra}});
+    p["local_refinement"] = {{"finest_levels", result.finest_levels},
+                             {"extra_levels_everywhere", r.everywhere},
+                             {"objects", objects},
+                             {"spots", spots},
+                             {"boundary_leaves_per_level", result.tree.boundary_leaves_per_level},
+                             {"boundary_leaves_deepened", result.tree.boundary_deepened}};
+  }
   if (result.scaffold_blocks > 1 || p.value("scaffold", "cuboid") != "cuboid") {
     p["scaffold_blocks"] = result.scaffold_blocks;
     p["block_levels"] = result.block_levels;  // lattice levels inside each scaffold block

@@ -1,5 +1,7 @@
 #include "subdivide/corner_snapping.h"
 
+#include <algorithm>
+#include <cmath>
 #include <utility>
 #include <vector>
 
@@ -11,21 +13,29 @@ CornerRegions::CornerRegions(const CellTree& tree, const CornerField& corners, d
 bool CornerRegions::snap(const BlockPoint& bp, int inner, int outer, SnapRule rule) {
   const LatticeIndex p = bp.p;
   const uint64_t key = lattice_.key(bp.block, p);
-  const CornerData& d = corners_.at(key);
-  if (!(d.distance <= band_) || snapped_.find(key) != nullptr) return false;  // once per corner
+  if (snapped_.find(key) != nullptr) return false;  // once per corner
+  const double distance = corners_.at(key).distance;  // NaN where not measured: never snapped
+  const int coarsest = tree_.stats().coarsest_boundary_level();
+  if (!(distance <= std::ldexp(band_, tree_.leaf_level() - std::max(coarsest, 0)))) return false;  // the widest band
+  int level = -1;
   if (lattice_.on_shared_boundary(bp.block, p)) {
     if (rule != SnapRule::Any) return false;
     std::vector<BlockPoint> views;
     lattice_.representations(bp.block, p, views);
-    for (const BlockPoint& v : views)
-      if (!cells_around_may_snap(v, inner, outer)) return false;
-  } else if (!cells_around_may_snap(bp, inner, outer)) {
-    return false;
+    for (const BlockPoint& v : views) {
+      const int l = level_around(v, inner, outer);
+      if (l < 0 || (level >= 0 && l != level)) return false;
+      level = l;
+    }
+  } else {
+    level = level_around(bp, inner, outer);
   }
+  if (level < 0) return false;
+  if (!(distance <= std::ldexp(band_, tree_.leaf_level() - level))) return false;
   const int now = region(key);
   if (now != inner && now != outer) return false;
-  if (rule == SnapRule::Simple && !simple_point(neighbourhood(bp, now))) return false;
-  if (rule == SnapRule::JoinsOnce && !joins_once(neighbourhood(bp, now == inner ? outer : inner))) return false;
+  if (rule == SnapRule::Simple && !simple_point(neighbourhood(bp, now, level))) return false;
+  if (rule == SnapRule::JoinsOnce && !joins_once(neighbourhood(bp, now == inner ? outer : inner, level))) return false;
   snapped_[key] = now == inner ? outer : inner;
   ++snaps_;
   return true;
@@ -37,28 +47,31 @@ void CornerRegions::forget_snaps() {
   snaps_ = 0;
 }
 
-// The cells of bp's block around the corner (those outside the block are another view's) are leaves at the leaf
-// level whose corners all lie in `inner` or `outer`.
-bool CornerRegions::cells_around_may_snap(const BlockPoint& bp, int inner, int outer) const {
+// The cells of bp's block around the corner (those outside the block are another view's).
+int CornerRegions::level_around(const BlockPoint& bp, int inner, int outer) const {
   const LatticeIndex p = bp.p;
   const uint32_t n = lattice_.n();
+  int level = -1;
   for (int o = 0; o < 8; ++o) {
     const int64_t qi = int64_t(p.i) - ((o & 1) ? 0 : 1), qj = int64_t(p.j) - ((o & 2) ? 0 : 1),
                   qk = int64_t(p.k) - ((o & 4) ? 0 : 1);
     if (qi < 0 || qj < 0 || qk < 0 || qi >= n || qj >= n || qk >= n) continue;
-    const Cell& c = tree_.cells()[tree_.locate(bp.block, {uint32_t(qi), uint32_t(qj), uint32_t(qk)})];
-    if (c.level != tree_.leaf_level()) return false;
+    const int32_t leaf = tree_.locate(bp.block, {uint32_t(qi), uint32_t(qj), uint32_t(qk)});
+    const Cell& c = tree_.cells()[leaf];
+    if (level >= 0 && c.level != level) return -1;
+    level = c.level;
     for (int k = 0; k < 8; ++k) {
       const int r = region(tree_.corner_key(c, k));
-      if (r != inner && r != outer) return false;
+      if (r != inner && r != outer) return -1;
     }
+    if (level < tree_.leaf_level() && tree_.has_finer_face_or_edge_neighbour(leaf)) return -1;
   }
-  return true;
+  return level >= tree_.stats().coarsest_boundary_level() ? level : -1;
 }
 
-Neighbourhood CornerRegions::neighbourhood(const BlockPoint& bp, int region_id) const {
+Neighbourhood CornerRegions::neighbourhood(const BlockPoint& bp, int region_id, int level) const {
   const LatticeIndex p = bp.p;
-  const int64_t s = int64_t(1) << (lattice_.levels() - tree_.leaf_level());
+  const int64_t s = int64_t(1) << (lattice_.levels() - level);
   Neighbourhood in{};
   for (int dz = -1; dz <= 1; ++dz)
     for (int dy = -1; dy <= 1; ++dy)

@@ -2,10 +2,12 @@
 // split reads them, the exact region of each corner (CornerField) unless a snap moved it across the surface.
 // A corner is snapped to remove a bridge the face decisions cannot (face_decisions.h) or to make a thin part
 // appear (thin_part_repair.h). A snap is allowed only
-//  - within the snap band (the corner's distance to the surface <= band), once per corner;
-//  - between the two regions of one surface, the corner in one of them, and every cell of its block around it a
-//    leaf at the leaf level whose corners all lie in those two regions (so no coarse cell becomes a cut cell, and
-//    every cut cell stays a two-region cell of that surface);
+//  - between the two regions of one surface, the corner in one of them, and the cells of its block around it
+//    leaves of one level (no coarser than the coarsest boundary leaf), none with a finer leaf across a face or an
+//    edge, whose corners all lie in those two
+//    regions (so no cell that a transition template may fill becomes a cut cell, and every cut cell stays a
+//    two-region cell of that surface);
+//  - within the snap band of that level (the corner's distance to the surface <= band), once per corner;
 //  - and by its rule: Any; Simple (the corner is a simple point, digital_topology.h: the topology of both sides is
 //    kept); JoinsOnce (it extends one part of its new side). On a hex scaffold a corner on a boundary shared by
 //    blocks has cells in several blocks: they are checked through every block's view of it, and only the Any rule
@@ -26,6 +28,7 @@ enum class SnapRule { Any, Simple, JoinsOnce };
 
 class CornerRegions {
  public:
+  // snap_band: the band at the tree's deepest level (it doubles per level above).
   CornerRegions(const CellTree& tree, const CornerField& corners, double snap_band);
 
   // The region of the leaf corner of lattice key `key` (or of a block's view of it), snaps included.
@@ -42,11 +45,13 @@ class CornerRegions {
   void forget_snaps();
   const Lattice& lattice() const { return lattice_; }
 
-  // Which of the 27 leaf corners around p (one leaf cell apart) lie in `region` (outside the domain: none).
-  Neighbourhood neighbourhood(const BlockPoint& p, int region) const;
+  // Which of the 27 lattice points around p (one cell of tree level `level` apart) lie in `region` (outside the
+  // domain: none).
+  Neighbourhood neighbourhood(const BlockPoint& p, int region, int level) const;
 
  private:
-  bool cells_around_may_snap(const BlockPoint& p, int inner, int outer) const;
+  // The level of the cells around p when the rules above allow a snap there, else -1.
+  int level_around(const BlockPoint& p, int inner, int outer) const;
 
   const CellTree& tree_;
   const Lattice& lattice_;

@@ -21,11 +21,14 @@ CutSides separating_sides(const SurfaceIndex& surfaces, const std::array<int, 8>
     if (surfaces.parent_region(b) == a) return {b - 1, b, a};
   }
   const Vec3 where = tree.corner_point(cell, 0);
-  throw SurfacesTooClose(ErrorKind::InvariantViolated,
-                         "two surfaces pass through one cell near (" + std::to_string(where.x) + ", " +
+  const uint32_t size = tree.size_of(cell);
+  const Box3 box = tree.lattice().cell_bounds(
+      cell.block, cell.origin, {cell.origin.i + size, cell.origin.j + size, cell.origin.k + size});
+  throw SurfacesTooClose("two surfaces pass through one cell near (" + std::to_string(where.x) + ", " +
                              std::to_string(where.y) + ", " + std::to_string(where.z) +
                              "): the objects are closer than the tolerance resolves; use a smaller "
-                             "--tolerance or more --levels");
+                             "--tolerance, more --levels or --extra-levels",
+                         box, cell.level);
 }
 
 std::pair<uint64_t, uint64_t> leaf_face_key(const std::array<uint64_t, 8>& key, int f) {

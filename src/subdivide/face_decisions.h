@@ -25,7 +25,10 @@ namespace hexref {
 // cell closer than the resolution (S38: such cells need further splitting).
 class SurfacesTooClose : public Error {
  public:
-  using Error::Error;
+  SurfacesTooClose(const std::string& what, const Box3& cell, int level)
+      : Error(ErrorKind::InvariantViolated, what), cell(cell), level(level) {}
+  Box3 cell;  // the leaf's closed box and tree level (where the run refines, local_refinement.h)
+  int level = 0;
 };
 
 // The two regions present at a cut leaf's corners: the object whose surface separates them (0-based), its inside

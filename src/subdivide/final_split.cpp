@@ -94,7 +94,7 @@ class MeshAssembler {
     }
     const bool one_region = std::all_of(region.begin(), region.end(), [&](int r) { return r == region[0]; });
     if (one_region) {
-      if (cell.boundary && cell.level == tree_.leaf_level()) ++stats_.hidden_boundary_cells;
+      if (cell.boundary) ++stats_.hidden_boundary_cells;
       ++plain_case_cells_;  // added to stats_.cases["0"] at the end (one map update, not one per cell)
       if (options_.merge_interior && !cell.boundary && neighbours_same_level(cell)) keep_whole(cell, corner, region[0]);
       else if (!transition_split(cell, region[0])) plain_split(cell, region[0]);

@@ -45,7 +45,7 @@ std::vector<ThinEdge> find_thin_edges(const CellTree& tree, const SurfaceIndex& 
   std::vector<std::pair<uint64_t, uint64_t>> keys;
   for (int32_t leaf : tree.leaves()) {
     const Cell& cell = tree.cells()[leaf];
-    if (!cell.boundary || cell.level != tree.leaf_level()) continue;
+    if (!cell.boundary) continue;
     for (const auto& e : kHexEdges) {
       uint64_t a = tree.corner_key(cell, e[0]), b = tree.corner_key(cell, e[1]);
       if (a > b) std::swap(a, b);

@@ -5,6 +5,8 @@
 #include "core/progress.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace hexref {
 
@@ -30,12 +32,23 @@ CornerField classify_leaf_corners(const CellTree& tree, const SurfaceIndex& surf
       const Cell& cell = tree.cells()[*it];
       for (int c = 0; c < 8; ++c) field.points[*field.index.find(tree.corner_key(cell, c))] = {cell.block, tree.corner(cell, c)};
     }
-  // Distances feed only the face decider and the snapping of cells at the leaf level: measure them there
-  // only (the nearest-triangle search is slow far from the surface).
+  // Distances feed only the face decider and the snapping of cells at a boundary cell's level: measure them at
+  // the corners of leaves as fine as the coarsest boundary leaf or finer (the nearest-triangle search is slow far
+  // from the surface); the others stay NaN, which no snap accepts. Each corner's band is that of the finest leaf
+  // at it, and not coarser than the coarsest boundary leaf's (the band halves with each level: tolerance.h).
+  const int boundary_level = tree.stats().coarsest_boundary_level();
+  const int coarsest = boundary_level < 0 ? tree.leaf_level() : boundary_level;
   std::vector<uint8_t> needs_distance(keys.size(), 0);
-  for (int32_t leaf : tree.leaves())
-    if (tree.cells()[leaf].level == tree.leaf_level())
-      for (int c = 0; c < 8; ++c) needs_distance[*field.index.find(tree.corner_key(tree.cells()[leaf], c))] = 1;
+  std::vector<uint8_t> finest(keys.size(), uint8_t(coarsest));
+  for (int32_t leaf : tree.leaves()) {
+    const Cell& cell = tree.cells()[leaf];
+    if (cell.level < coarsest) continue;
+    for (int c = 0; c < 8; ++c) {
+      const uint32_t i = *field.index.find(tree.corner_key(cell, c));
+      needs_distance[i] = 1;
+      finest[i] = std::max(finest[i], cell.level);
+    }
+  }
   const Lattice& lattice = tree.lattice();
   Progress progress("classifying vertices", keys.size());
   parallel_for(IndexRange(0, keys.size(), 256), [&](const IndexRange& r) {
@@ -44,9 +57,9 @@ CornerField classify_leaf_corners(const CellTree& tree, const SurfaceIndex& surf
       const Vec3 p = lattice.point(field.points[i].block, field.points[i].p);
       CornerData& d = field.data[i];
       d.region = surfaces.region_of(p);
-      const Sign s = surfaces.compare_distance(p, band);
+      const Sign s = surfaces.compare_distance(p, std::ldexp(band, tree.leaf_level() - finest[i]));
       d.vclass = s != Sign::Positive ? VertexClass::Boundary : (d.region != 0 ? VertexClass::In : VertexClass::Out);
-      if (needs_distance[i]) d.distance = surfaces.distance(p);
+      d.distance = needs_distance[i] ? surfaces.distance(p) : std::numeric_limits<double>::quiet_NaN();
     }
     progress.advance(r.size());
   });

@@ -19,7 +19,7 @@ namespace hexref {
 struct CornerData {
   int32_t region = 0;
   VertexClass vclass = VertexClass::Out;
-  double distance = 0;  // floating point |d|, measured at corners of leaves at the leaf level only (else 0)
+  double distance = 0;  // floating point |d|, measured at corners of leaves at a boundary leaf's level (else NaN)
 };
 
 struct CornerField {
@@ -37,6 +37,8 @@ struct ClassificationStats {
   int64_t vertices = 0, in = 0, out = 0, boundary = 0;
 };
 
+// band: the tolerance band at the tree's deepest level; a corner whose finest leaf is shallower gets the band
+// of that level (twice per level).
 CornerField classify_leaf_corners(const CellTree& tree, const SurfaceIndex& surfaces, double band,
                                   ClassificationStats& stats);
 

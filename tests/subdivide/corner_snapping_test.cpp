@@ -126,9 +126,9 @@ TEST(CornerSnapping, TheNeighbourhoodIsOneLeafCellAwayAndEmptyOutsideTheDomain) 
   const CellTree tree = testing::uniform_tree(4);
   const CornerField field = hand_field(tree, half_space);
   const CornerRegions regions(tree, field, 0.1);
-  const Neighbourhood in = regions.neighbourhood({0, {8, 6, 6}}, 1);
+  const Neighbourhood in = regions.neighbourhood({0, {8, 6, 6}}, 1, tree.leaf_level());
   for (int id = 0; id < 27; ++id) EXPECT_EQ(in[id], id % 3 <= 1) << id;  // dx = -1, 0: i = 6, 8
-  const Neighbourhood at_corner = regions.neighbourhood({0, {0, 0, 0}}, 1);
+  const Neighbourhood at_corner = regions.neighbourhood({0, {0, 0, 0}}, 1, tree.leaf_level());
   for (int id = 0; id < 27; ++id) {
     const bool inside_domain = id % 3 >= 1 && (id / 3) % 3 >= 1 && id / 9 >= 1;
     EXPECT_EQ(at_corner[id], inside_domain) << id;

@@ -77,6 +77,49 @@ TEST(CellTree, AdaptiveRefinesOnlyBoundaryCellsAndKeepsTwoToOne) {
   EXPECT_EQ(volume, n * n * n);
 }
 
+// Boundary cells at several depths: a plane z = 0.3 and a point (0.8, 0.8, 0.8); the depth function asks for level 5
+// only in the cells touching x = 0, level 3 elsewhere. The cut-cell rule carries level 5 along the whole plane
+// (its boundary cells are face-connected); the point, far from it, keeps level 3.
+TEST(CellTree, ADeeperSpotRipplesAlongItsSurfaceOnly) {
+  const Lattice lattice = unit_lattice(6);
+  const Vec3 p{0.8, 0.8, 0.8};
+  const auto meets = [&](uint32_t, LatticeIndex lo, LatticeIndex hi) {
+    const Vec3 a = lattice.cuboid_point(lo), b = lattice.cuboid_point(hi);
+    const bool plane = a.z <= 0.3 && 0.3 <= b.z;
+    const bool point = a.x <= p.x && p.x <= b.x && a.y <= p.y && p.y <= b.y && a.z <= p.z && p.z <= b.z;
+    return plane || point;
+  };
+  const CellTree tree(lattice, SplitMode::Adaptive, meets,
+                      [](uint32_t, LatticeIndex lo, LatticeIndex) { return lo.i == 0 ? 5 : 3; });
+  const int64_t n = lattice.n();
+  int plane_leaves = 0, point_leaves = 0;
+  for (int32_t leaf : tree.leaves()) {
+    const Cell& c = tree.cells()[leaf];
+    if (!c.boundary) continue;
+    const Vec3 a = lattice.cuboid_point(c.origin);
+    const bool plane = a.z < 0.5;
+    EXPECT_EQ(c.level, plane ? 5 : 3) << (plane ? "plane" : "point") << " leaf at " << a.x << " " << a.y << " " << a.z;
+    ++(plane ? plane_leaves : point_leaves);
+    // No leaf across a face or an edge is finer (probed one lattice unit outside each face and edge middle).
+    const int64_t s = tree.size_of(c);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int away = std::abs(dx) + std::abs(dy) + std::abs(dz);
+          if (away == 0 || away == 3) continue;
+          const int64_t q[3] = {c.origin.i + (dx < 0 ? -1 : dx > 0 ? s : s / 2), c.origin.j + (dy < 0 ? -1 : dy > 0 ? s : s / 2),
+                                c.origin.k + (dz < 0 ? -1 : dz > 0 ? s : s / 2)};
+          if (q[0] < 0 || q[1] < 0 || q[2] < 0 || q[0] >= n || q[1] >= n || q[2] >= n) continue;
+          EXPECT_LE(tree.cells()[tree.locate({uint32_t(q[0]), uint32_t(q[1]), uint32_t(q[2])})].level, c.level);
+        }
+  }
+  EXPECT_EQ(plane_leaves, 32 * 32 * 1);  // z = 0.3 lies inside one layer of level-5 cells
+  EXPECT_GE(point_leaves, 1);
+  EXPECT_GT(tree.stats().boundary_deepened, 0);
+  EXPECT_EQ(tree.stats().coarsest_boundary_level(), 3);
+  EXPECT_EQ(tree.stats().finest_boundary_level(), 5);
+}
+
 TEST(CellTree, LocateFindsTheContainingLeaf) {
   const Lattice lattice = unit_lattice(5);
   const CellTree tree(lattice, SplitMode::Adaptive, [](uint32_t, LatticeIndex lo, LatticeIndex) { return lo.i == 0 && lo.j == 0 && lo.k == 0; });
