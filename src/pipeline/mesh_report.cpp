@@ -65,7 +65,7 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
       if (r.object_extra(int(k)) > r.everywhere) objects.push_back({{"object", k + 1}, {"extra_levels", r.object_extra(int(k))}});
     for (const RefinementRequests::Spot& spot : r.spots)
       spots.push_back({{"cell", {vec3_json(spot.box.lo), vec3_json(spot.box.hi)}}, {"extra_levels", spot.extra}});
-    p["local_refinement"] = {{"finest_levels", result.finest_levels},
+    p["refined_locally"] = {{"finest_levels", result.finest_levels},
                              {"extra_levels_everywhere", r.everywhere},
                              {"objects", objects},
                              {"spots", spots},

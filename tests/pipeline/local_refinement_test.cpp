@@ -8,6 +8,7 @@
 #include "examples/generators.h"
 #include "input/load_input.h"
 #include "pipeline/mesh_pipeline.h"
+#include "pipeline/mesh_report.h"
 
 namespace hexref {
 namespace {
@@ -19,9 +20,12 @@ PipelineInput in_box(std::vector<std::pair<std::string, SurfaceMesh>> objects) {
 }
 
 // A thin torus (its tube narrower than the cells at level 5) beside a sphere the requested level resolves.
+LoadedInput torus_and_sphere() {
+  return prepare_objects({{"thin-torus", examples::torus({-1.2, 0, 0}, 0.8, 0.07, 64, 16)},
+                          {"sphere", examples::icosphere({1.3, 0, 0}, 0.9, 3)}});
+}
 PipelineInput torus_beside_sphere() {
-  return in_box({{"thin-torus", examples::torus({-1.2, 0, 0}, 0.8, 0.07, 64, 16)},
-                 {"sphere", examples::icosphere({1.3, 0, 0}, 0.9, 3)}});
+  return make_pipeline_input(torus_and_sphere(), Box3{{-2.5, -2.5, -2.5}, {2.5, 2.5, 2.5}});
 }
 
 MeshOptions plain(int levels) {
@@ -65,6 +69,22 @@ TEST(LocalRefinement, OnlyTheThinTorusGoesDeeper) {
   EXPECT_EQ(r.interfaces[1].euler, 2);
   EXPECT_EQ(deepest_level(r.mesh, 1), 5 + r.levels_raised);  // inside the torus
   EXPECT_EQ(deepest_level(r.mesh, 2), 5);                     // inside the sphere
+}
+
+TEST(LocalRefinement, TheReportSaysWhatWentDeeper) {
+  const MeshResult r = run_mesh_pipeline(torus_beside_sphere(), plain(5), {});
+  const nlohmann::json p = mesh_report_json(torus_and_sphere(), {}, r, nlohmann::json::object())["parameters"];
+  EXPECT_EQ(p["levels"], 5);
+  EXPECT_EQ(p["levels_raised"], r.levels_raised);
+  ASSERT_TRUE(p.contains("refined_locally")) << p.dump();
+  const nlohmann::json& local = p["refined_locally"];
+  EXPECT_EQ(local["finest_levels"], 5 + r.levels_raised);
+  ASSERT_EQ(local["objects"].size(), 1u);
+  EXPECT_EQ(local["objects"][0]["object"], 1);
+  EXPECT_EQ(local["objects"][0]["extra_levels"], r.levels_raised);
+  const std::vector<int64_t> per_level = local["boundary_leaves_per_level"];
+  EXPECT_GT(per_level.at(4), 0);                    // the sphere's leaves (tree level = levels - 1)
+  EXPECT_GT(per_level.at(4 + r.levels_raised), 0);  // the torus's
 }
 
 TEST(LocalRefinement, MakesFewerHexesThanTheWholeRunDeeper) {
