@@ -125,12 +125,14 @@ int cmd_mesh(const std::vector<std::string>& argv) {
   outputs_together.commit();
   if (!result.raise_skipped.empty()) std::printf("hexref mesh: levels not raised: %s\n", result.raise_skipped.c_str());
   if (result.levels_raised)
-    std::printf("hexref mesh: levels raised by %d from %d: %s\n", result.levels_raised,
-                result.tolerance.levels - result.levels_raised, result.raise_reason.c_str());
-  std::printf("hexref mesh: %zu hexes, %zu vertices, %zu hanging nodes, %d levels (tolerance %.6g), min scaled Jacobian "
-              "%.4f, %lld inverted\n",
+    std::printf("hexref mesh: levels raised by %d from %d%s: %s\n", result.levels_raised, result.requested_levels,
+                result.refinement.local() ? " where needed" : "", result.raise_reason.c_str());
+  const std::string finest =
+      result.finest_levels > result.tolerance.levels ? ", " + std::to_string(result.finest_levels) + " where refined" : "";
+  std::printf("hexref mesh: %zu hexes, %zu vertices, %zu hanging nodes, %d levels%s (tolerance %.6g), min scaled "
+              "Jacobian %.4f, %lld inverted\n",
               result.mesh.hexes.size(), result.mesh.vertices.size(), result.mesh.hanging.size(), result.tolerance.levels,
-              result.tolerance.rounded, result.min_scaled_jacobian, (long long)result.inverted);
+              finest.c_str(), result.tolerance.rounded, result.min_scaled_jacobian, (long long)result.inverted);
   if (const WorstHex& w = result.worst_hex; w.hex >= 0)
     std::printf("hexref mesh: worst hex %lld (scaled Jacobian %.4f, region %d, level %d) at (%.6g, %.6g, %.6g); its corners: %s\n",
                 (long long)w.hex, w.scaled_jacobian, w.region, w.level, w.centre.x, w.centre.y, w.centre.z,

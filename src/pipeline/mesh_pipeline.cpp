@@ -297,6 +297,7 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
   const double longest = input.domain.longest_side();
   result.tolerance = requested_tolerance(options, longest);
   const int levels = result.tolerance.levels;
+  result.requested_levels = levels;
   if (levels + options.extra_levels > Lattice::kMaxLevels)
     throw Error(ErrorKind::BadOption, "levels plus extra levels exceed " + std::to_string(Lattice::kMaxLevels));
 

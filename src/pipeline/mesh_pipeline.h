@@ -103,6 +103,7 @@ struct MeshResult {
   HexMesh mesh;
   RoundedTolerance tolerance;   // the levels of the coarsest boundary cells (requested, or deeper where all went)
   int levels_raised = 0;        // the most levels any boundary cell went below the requested ones
+  int requested_levels = 0;     // from --levels or --tolerance
   int finest_levels = 0;        // the levels of the finest boundary cells
   RefinementRequests refinement;  // where boundary cells went deeper (local_refinement.h)
   int scaffold_blocks = 1;      // the blocks subdivided (the cuboid: 1)

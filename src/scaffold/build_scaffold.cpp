@@ -181,6 +181,28 @@ SiteDiagram simple_diagram(std::vector<Site>& sites, const std::vector<SurfaceOb
   }
 }
 
+// The site loop did not converge: what failed, where, and what the user can do (spec/scaffold.md).
+std::string unconverged_sites_message(const std::vector<SurfaceObject>& objects, const std::vector<Site>& sites,
+                                      const std::vector<AcceptanceFailure>& failures, int max_sites) {
+  const AcceptanceFailure& f = failures.front();
+  const SurfaceMesh& m = objects[f.object].mesh;
+  const Tri& t = m.triangles[f.triangle];
+  const Vec3 at = (1.0 / 3) * (m.vertices[t[0]] + m.vertices[t[1]] + m.vertices[t[2]]);
+  const std::string where = "(" + std::to_string(at.x) + ", " + std::to_string(at.y) + ", " + std::to_string(at.z) + ")";
+  const int owner = sites[f.cell].object;
+  std::string why =
+      f.separation
+          ? "the cell of a site of object " + std::to_string(owner + 1) + " still holds object " +
+                std::to_string(f.object + 1) + "'s triangle " + std::to_string(f.triangle) + " near " + where +
+                ": the objects come closer there than the sites can separate"
+          : "the cell of a site of object " + std::to_string(f.object + 1) + " is not star-shaped from any centre " +
+                "keeping its hexes valid, at triangle " + std::to_string(f.triangle) + " near " + where +
+                ": the surface folds there (a thin part, a deep groove) more finely than the sites can follow";
+  return "the Voronoi scaffold's site loop (S19) reached " + std::to_string(max_sites) + " sites with " +
+         std::to_string(failures.size()) + " cell(s) still failing; first: " + why +
+         ". Mesh on the cuboid scaffold (--scaffold cuboid; --scaffold auto falls back to it by itself)";
+}
+
 }  // namespace
 
 VoronoiScaffold build_voronoi_scaffold(const std::vector<SurfaceObject>& objects, const Box3& box,
@@ -346,12 +368,7 @@ VoronoiScaffold build_voronoi_scaffold(const std::vector<SurfaceObject>& objects
         throw Error(ErrorKind::ScaffoldFailed, "site insertion (S19/S20) reached " + std::to_string(options.max_sites) +
                                                    " sites and cell " + std::to_string(no_centre_cells.front()) +
                                                    " still has no centre keeping every hex corner positive");
-      const AcceptanceFailure& f = failures.front();
-      throw Error(ErrorKind::ScaffoldFailed,
-                  "lateral splits (S19) reached " + std::to_string(options.max_sites) + " sites and " +
-                      std::to_string(failures.size()) + " cells still fail; first: cell " + std::to_string(f.cell) +
-                      (f.separation ? " meets a triangle of another object (" : " is not star-shaped from any valid centre (") +
-                      "object " + std::to_string(f.object + 1) + " triangle " + std::to_string(f.triangle) + ")");
+      throw Error(ErrorKind::ScaffoldFailed, unconverged_sites_message(objects, out.sites, failures, options.max_sites));
     }
   }
   stats.sites_per_object.assign(objects.size(), 0);
