@@ -158,6 +158,60 @@ rc::Gen<Scene> with_options(rc::Gen<std::vector<Shape>> shapes) {
 }
 }  // namespace
 
+namespace {
+rc::Gen<std::vector<Shape>> gen_defect() {
+  return rc::gen::oneOf(
+      rc::gen::apply(
+          [](double R, double f, int nu, int nv, double angle) {
+            Shape sh;
+            sh.mesh = examples::torus({}, R, R * f, nu, nv);
+            sh.feature = R * f;
+            std::ostringstream os;
+            os << "thin torus R " << R << " r " << R * f << " segments " << nu << "x" << nv;
+            sh.description = os.str();
+            return std::vector<Shape>{placed(sh, angle, {1, 0.3, 0.2}, {0.011, 0.013, 0.007})};
+          },
+          gen_real(0.35, 0.45), gen_real(0.12, 0.3), rc::gen::inRange(24, 41), rc::gen::inRange(8, 13),
+          gen_real(0, 3.14159)),
+      rc::gen::apply(
+          [](double r, double gap, int s) {
+            std::vector<Shape> two(2);
+            for (int side = 0; side < 2; ++side) {
+              Shape& sh = two[side];
+              sh.mesh = examples::icosphere({}, r, s);
+              sh.feature = r;
+              sh.description = "sphere r " + std::to_string(r) + " subdiv " + std::to_string(s) + ", gap " + std::to_string(gap);
+              const double x = (side ? 1 : -1) * (r + 0.5 * gap);
+              two[side] = placed(sh, 0, {0, 0, 1}, {x + 0.011, 0.013, 0.007});
+            }
+            return two;
+          },
+          gen_real(0.2, 0.27), gen_real(0.03, 0.15), rc::gen::inRange(2, 4)));
+}
+}  // namespace
+
+rc::Gen<Scene> gen_defective() {
+  return rc::gen::apply(
+      [](std::vector<Shape> defect, std::vector<Shape> others, int levels) {
+        Scene sc;
+        sc.shapes = std::move(defect);
+        for (Shape& o : others) sc.shapes.push_back(std::move(o));
+        sc.levels = levels;
+        return sc;
+      },
+      gen_defect(),
+      rc::gen::mapcat(rc::gen::inRange(1, 3), [](int n) {
+        std::vector<rc::Gen<Shape>> parts;
+        for (int i = 1; i <= n; ++i) parts.push_back(gen_placed({1.25 * i + 0.011, 0.017 * i, 0.003}));
+        return rc::gen::map(rc::gen::tuple(parts[0], n > 1 ? parts[1] : parts[0]), [n](const auto& t) {
+          std::vector<Shape> v = {std::get<0>(t)};
+          if (n > 1) v.push_back(std::get<1>(t));
+          return v;
+        });
+      }),
+      rc::gen::inRange(4, 6));
+}
+
 rc::Gen<Scene> gen_single() {
   return with_options(rc::gen::map(gen_placed({0.013, 0.021, 0.007}), [](Shape s) { return std::vector<Shape>{s}; }));
 }

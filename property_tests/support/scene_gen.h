@@ -52,6 +52,10 @@ rc::Gen<Scene> gen_single();   // one placed shape
 rc::Gen<Scene> gen_disjoint(); // 2-3 shapes in separate slots of a grid (disjoint by construction; validated)
 rc::Gen<Scene> gen_nested();   // a sphere-like shape inside a larger one
 rc::Gen<Scene> gen_valid();    // any of the above, with random levels 3-4 and split mode
+// Local refinement's scenes (issue 20): a defect the requested level may miss in the first slot (a torus whose
+// tube is 0.12-0.3 of its radius, or two spheres 0.03-0.15 apart), and 1-2 ordinary shapes in the other slots;
+// levels 4-5 (elements of about 0.28 and 0.14), adaptive. `feature` is not honoured: the point is that the levels do not resolve it.
+rc::Gen<Scene> gen_defective();
 rc::Gen<BadScene> gen_invalid();
 
 // Validates and meshes (library: prepare_objects + run_mesh_pipeline). domain: empty (lo == hi) for the default
