@@ -383,7 +383,11 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
       result.mesh = build_final_mesh(tree, surfaces, corners, split_options, result.final_split);
     } catch (const SurfacesTooClose& e) {
       clock.lap("final_split");
-      if (!raise_where_too_close(raise, e, local, levels, options.extra_levels)) throw;
+      if (!raise_where_too_close(raise, e, local, levels, options.extra_levels))
+        throw SurfacesTooClose(std::string(e.what()) + " (the cell is at " + std::to_string(e.level + 1) +
+                                   " levels, the deepest --extra-levels " + std::to_string(options.extra_levels) +
+                                   " allows from " + std::to_string(levels) + ")",
+                               e.cell, e.level);
       result.raise_reason = "two surfaces passed through one cell";
       continue;
     }
