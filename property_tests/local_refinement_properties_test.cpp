@@ -29,7 +29,7 @@ Outcome mesh_defective(const Scene& scene, bool local) {
     out.result = run_mesh_pipeline(make_pipeline_input(input, default_domain(input)), o, {});
     out.meshed = out.result.ok();
   } catch (const Error& e) {  // two surfaces closer than the deepest cell: the named error, in either mode
-    RC_ASSERT(e.kind() == ErrorKind::InvariantViolated);
+    if (e.kind() != ErrorKind::InvariantViolated) RC_FAIL(std::string("unexpected error: ") + e.what());
   }
   return out;
 }

@@ -145,7 +145,7 @@ PYBIND11_MODULE(_hexref, m) {
   HEXREF_FIELD(smooth); HEXREF_FIELD(smooth_quality); HEXREF_FIELD(optimise); HEXREF_FIELD(optimise_target);
   HEXREF_FIELD(distance_fit); HEXREF_FIELD(crease_fit); HEXREF_FIELD(lift); HEXREF_FIELD(features); HEXREF_FIELD(feature_capture);
   HEXREF_FIELD(feature_cos); HEXREF_FIELD(corner_cos); HEXREF_FIELD(merge_angle); HEXREF_FIELD(merge_interior);
-  HEXREF_FIELD(cut_clamp); HEXREF_FIELD(extra_levels); HEXREF_FIELD(split_tunnels); HEXREF_FIELD(topology_raise); HEXREF_FIELD(local_refinement);
+  HEXREF_FIELD(cut_clamp); HEXREF_FIELD(extra_levels); HEXREF_FIELD(split_tunnels); HEXREF_FIELD(topology_raise); HEXREF_FIELD(local_refinement); HEXREF_FIELD(pillow);
   HEXREF_FIELD(thin_part_repair); HEXREF_FIELD(snap_factor); HEXREF_FIELD(threads); HEXREF_FIELD(max_memory);
 #undef HEXREF_FIELD
 

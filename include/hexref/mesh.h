@@ -48,6 +48,7 @@ struct MeshOptions {
   bool merge_interior = false;
   double cut_clamp = 0.25;
   int extra_levels = 2;          // how many levels deeper a boundary cell may go than the requested levels
+  bool pillow = false;           // a layer of hexes on both sides of every interface (spec/pillowing.md)
   bool local_refinement = true;  // only the surfaces concerned go deeper (false: the whole mesh)
   bool split_tunnels = false;
   bool topology_raise = true;

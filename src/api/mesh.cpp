@@ -39,6 +39,7 @@ MeshRunOptions internal_options(const MeshOptions& o) {
   m.split_tunnels = o.split_tunnels;
   m.topology_raise = o.topology_raise;
   m.local_refinement = o.local_refinement;
+  m.pillow.enabled = o.pillow;
   m.thin_part_repair = o.thin_part_repair;
   m.snap_factor = o.snap_factor;
   m.max_memory = o.max_memory;

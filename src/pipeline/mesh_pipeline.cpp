@@ -459,6 +459,13 @@ MeshResult run_mesh_pipeline(const PipelineInput& input, const MeshOptions& opti
     result.tolerance.requested = requested;
   }
 
+  // Issue 21, beyond the paper: the pillow layer along every interface, before the smoothing moves anything.
+  if (options.pillow.enabled) {
+    say("pillowing");
+    pillow_interfaces(result.mesh, result.parent_region, options.pillow, result.pillow);
+    clock.lap("pillowing");
+  }
+
   // S42-S57: features, then smoothing with the exact gate, on the final mesh; the invariants check its result.
   std::vector<FeatureTag> tags;  // per vertex; empty when features and smoothing are off
   std::vector<FeatureCurves> curves;  // per object, the input's creases (also measured below)

@@ -26,6 +26,7 @@
 #include "smooth/crease_fit.h"
 #include "smooth/distance_fit.h"
 #include "smooth/quality_optimisation.h"
+#include "pillow/pillowing.h"
 #include "subdivide/cell_tree.h"
 #include "subdivide/final_split.h"
 #include "subdivide/local_refinement.h"
@@ -46,6 +47,7 @@ struct MeshOptions {
   TransitionMode transitions = TransitionMode::Auto;  // adaptive only: templates fill leaves next to finer ones
   FinalSplitOptions final_split;
   int extra_levels = 2;      // S38: how many levels deeper a boundary cell may go (two surfaces in it, topology)
+  PillowOptions pillow;          // issue 21: a layer of hexes on both sides of every interface (off by default)
   bool local_refinement = true;  // deepen only the surface bands concerned (local_refinement.h); false: the whole run
   bool split_tunnels = false;  // S38 literal: go one level deeper while tunnel cells remain (costly)
   bool topology_raise = true;  // go one level deeper while an interface's topology differs from its surface's
@@ -125,6 +127,7 @@ struct MeshResult {
   DistanceFitStats distance_fit;
   CreaseFitStats crease_fit;
   LiftStats lift;
+  PillowStats pillow;
   BoundaryMergeStats boundary_merge;
   JacobianSummary quality;  // of the output mesh (histogram included)
   std::vector<InvariantReport> invariants;

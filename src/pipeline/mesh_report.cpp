@@ -164,6 +164,13 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
   report["lift"] = {{"rounds_performed", lift.rounds_performed}, {"moves_kept", lift.moves_kept},
                     {"min_scaled_jacobian_before", lift.min_scaled_jacobian_before},
                     {"min_scaled_jacobian_after", lift.min_scaled_jacobian_after}};
+  if (p.value("pillow", false)) {
+    const PillowStats& pw = result.pillow;
+    report["pillow"] = {{"applied", pw.applied}, {"interface_vertices", pw.interface_vertices},
+                        {"copies", pw.copies}, {"layer_hexes", pw.layer_hexes}, {"halvings", pw.halvings},
+                        {"smallest_alpha", pw.smallest_alpha}};
+    if (!pw.applied) report["pillow"]["not_applied_because"] = pw.not_applied_because;
+  }
   const DistanceFitStats& fit = result.distance_fit;
   report["distance_fit"] = {{"passes_performed", fit.passes_performed}, {"far_before", fit.far_before},
                             {"far_after", fit.far_after}, {"moves_full", fit.moves_full},
