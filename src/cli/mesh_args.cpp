@@ -48,7 +48,7 @@ const std::vector<OptionSpec> kMeshOptions = with_level_set_options({
     {"--msh-version", true, "4.1 (default) | 2.2 for .msh output"},
     {"--cut-clamp", true, "cut points stay in [c, 1-c] of their cell edge (default 0.25)"},
     {"--extra-levels", true, "levels a boundary cell may go deeper when two surfaces share a cell or a topology differs (default 2)"},
-    {"--pillow", false, "insert a layer of hexes on both sides of every interface before smoothing (issue 21; spec/pillowing.md)"},
+    {"--pillow", true, "both | inside | outside: insert a layer of hexes on these sides of every interface before smoothing (issue 21; spec/pillowing.md)"},
     {"--global-raise", false, "go deeper with the whole mesh instead of only the surfaces concerned (the behaviour before local refinement)"},
     {"--split-tunnels", false, "S38 literally: while tunnel cells remain, mesh one level deeper (within --extra-levels)"},
     {"--no-topology-raise", false, "do not mesh one level deeper (within --extra-levels) when an interface's topology differs from its surface's"},
@@ -103,7 +103,13 @@ MeshOptions mesh_options(const Args& args) {
   o.split_tunnels = args.has("--split-tunnels");
   o.topology_raise = !args.has("--no-topology-raise");
   o.local_refinement = !args.has("--global-raise");
-  o.pillow.enabled = args.has("--pillow");
+  if (const auto side = args.value("--pillow")) {
+    if (*side != "both" && *side != "inside" && *side != "outside")
+      throw Error(ErrorKind::BadOption, "--pillow must be both, inside or outside");
+    o.pillow.enabled = true;
+    o.pillow.inside = *side != "outside";
+    o.pillow.outside = *side != "inside";
+  }
   o.thin_part_repair = !args.has("--no-thin-part-repair");
   o.final_split.merge_interior = args.has("--merge-interior");
   o.snap_factor = args.number("--snap-factor", 1.0);

@@ -28,6 +28,7 @@ bool refuse(PillowStats& stats, const std::string& why) {
 
 bool pillow(HexMesh& mesh, const std::vector<int>& parent_region, const PillowOptions& options, PillowStats& stats) {
   if (!mesh.hanging.empty()) return refuse(stats, "the mesh has hanging nodes");
+  if (!options.inside && !options.outside) return refuse(stats, "no side asked for");
   const InterfaceSet iface = interface_quads(mesh, parent_region);
   if (iface.quads.empty()) return refuse(stats, "no interface");
   for (const InterfaceQuad& q : iface.quads)
@@ -40,6 +41,7 @@ bool pillow(HexMesh& mesh, const std::vector<int>& parent_region, const PillowOp
     if (iface.vertex_object[v] < 0) continue;
     ++stats.interface_vertices;
     for (int s = 0; s < 2; ++s) {
+      if (!(s == 0 ? options.inside : options.outside)) continue;
       c.copy[s][v] = static_cast<uint32_t>(n + c.origin.size());
       c.origin.push_back(v);
       c.side.push_back(static_cast<uint8_t>(s));
@@ -56,6 +58,7 @@ bool pillow(HexMesh& mesh, const std::vector<int>& parent_region, const PillowOp
       const int r = mesh.region[e];
       const int side = r == object + 1 ? 0 : r == parent_region[object] ? 1 : -1;
       if (side < 0) return refuse(stats, "a hex of a third region touches an interface vertex");
+      if (c.copy[side][v] == kNone) continue;  // this side gets no layer
       v = c.copy[side][v];
       takes = true;
     }
@@ -104,14 +107,15 @@ bool pillow(HexMesh& mesh, const std::vector<int>& parent_region, const PillowOp
       inside[k] = in[k], inside[k + 4] = c.copy[0][in[k]];
       outside[k] = q.v[k], outside[k + 4] = c.copy[1][q.v[k]];
     }
-    mesh.hexes.push_back(inside);
-    mesh.region.push_back(q.object + 1);
-    mesh.hexes.push_back(outside);
-    mesh.region.push_back(parent_region[q.object]);
-    if (!level_at.empty()) {
-      const int32_t l = std::max({level_at[q.v[0]], level_at[q.v[1]], level_at[q.v[2]], level_at[q.v[3]]});
-      mesh.level.push_back(l), mesh.level.push_back(l);
-    }
+    const int32_t l =
+        level_at.empty() ? 0 : std::max({level_at[q.v[0]], level_at[q.v[1]], level_at[q.v[2]], level_at[q.v[3]]});
+    auto add = [&](const Hex& h, int region) {
+      mesh.hexes.push_back(h);
+      mesh.region.push_back(region);
+      if (!level_at.empty()) mesh.level.push_back(l);
+    };
+    if (options.inside) add(inside, q.object + 1);
+    if (options.outside) add(outside, parent_region[q.object]);
   }
   stats.layer_hexes = static_cast<int64_t>(mesh.hexes.size() - layer_start);
   // Hexes per copy (the touched ones and the layer) for the validity rounds.

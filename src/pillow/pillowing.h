@@ -25,6 +25,7 @@ struct PillowOptions {
   bool enabled = false;
   double alpha = 0.5;  // the copies' first offset: this fraction of the distance to their side's hex centres
   int halvings = 8;    // at most this many halvings of alpha where a hex is not certified valid
+  bool inside = true, outside = true;  // the sides of each interface that get a layer
 };
 
 struct PillowStats {

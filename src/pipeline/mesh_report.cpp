@@ -164,7 +164,7 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
   report["lift"] = {{"rounds_performed", lift.rounds_performed}, {"moves_kept", lift.moves_kept},
                     {"min_scaled_jacobian_before", lift.min_scaled_jacobian_before},
                     {"min_scaled_jacobian_after", lift.min_scaled_jacobian_after}};
-  if (p.value("pillow", false)) {
+  if (p.value("pillow", "off") != "off") {
     const PillowStats& pw = result.pillow;
     report["pillow"] = {{"applied", pw.applied}, {"interface_vertices", pw.interface_vertices},
                         {"copies", pw.copies}, {"layer_hexes", pw.layer_hexes}, {"halvings", pw.halvings},

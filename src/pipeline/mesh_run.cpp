@@ -69,7 +69,7 @@ nlohmann::json parameters_json(const MeshRunOptions& options) {
       {"extra_levels", o.extra_levels},
       {"topology_raise", o.topology_raise},
       {"local_refinement", o.local_refinement},
-      {"pillow", o.pillow.enabled},
+      {"pillow", !o.pillow.enabled ? "off" : o.pillow.inside && o.pillow.outside ? "both" : o.pillow.inside ? "inside" : "outside"},
       {"thin_part_repair", o.thin_part_repair},
       {"tolerance_rounding", rounding_name(o.rounding)},
       {"max_memory", o.max_memory}};

@@ -85,6 +85,30 @@ TEST(Pillowing, AddsOneLayerOnEachSideOfEveryInterface) {
   }
 }
 
+// One side only: one layer hex per interface quad, in that side's region; the other side's hexes keep the
+// interface vertices.
+TEST(Pillowing, OneSideGetsOneLayer) {
+  const PipelineInput in = pipeline_input("two-ellipsoids");
+  const MeshResult plain = run_mesh_pipeline(in, unsmoothed(4, false), {});
+  const InterfaceSet quads = interface_quads(plain.mesh, plain.parent_region);
+  for (const bool inside : {true, false}) {
+    SCOPED_TRACE(inside ? "inside" : "outside");
+    MeshOptions o = unsmoothed(4, true);
+    o.pillow.inside = inside;
+    o.pillow.outside = !inside;
+    const MeshResult r = run_mesh_pipeline(in, o, {});
+    ASSERT_TRUE(r.pillow.applied) << r.pillow.not_applied_because;
+    EXPECT_TRUE(r.ok());
+    EXPECT_EQ(r.pillow.copies, r.pillow.interface_vertices);
+    ASSERT_EQ(r.mesh.hexes.size(), plain.mesh.hexes.size() + quads.quads.size());
+    for (size_t i = 0; i < quads.quads.size(); ++i) {
+      const InterfaceQuad& q = quads.quads[i];
+      const int expected = inside ? q.object + 1 : plain.parent_region[q.object];
+      EXPECT_EQ(r.mesh.region[plain.mesh.hexes.size() + i], expected);
+    }
+  }
+}
+
 // With the defaults after it (smoothing, optimisation, fits, lift), every invariant still holds.
 TEST(Pillowing, TheDefaultsAfterItKeepEveryInvariant) {
   for (const std::string name : {"torus", "sharp-box"}) {
