@@ -115,6 +115,23 @@ TEST(LocalRefinement, CloseSpheresAreSeparatedWhereTheyAreClose) {
   for (const InterfaceTopology& t : r.interfaces) EXPECT_EQ(t.euler, 2) << "object " << t.object;
 }
 
+// One object: the request for every object is the whole run's (RefinementRequests::normalise), so the mesh is
+// the global raise's, vertex for vertex.
+TEST(LocalRefinement, ASingleObjectGoesDeeperExactlyAsTheWholeRun) {
+  const PipelineInput in = in_box({{"thin-torus", examples::torus({0, 0, 0}, 1.0, 0.09, 64, 16)}});
+  MeshOptions o = plain(5);
+  const MeshResult local = run_mesh_pipeline(in, o, {});
+  o.local_refinement = false;
+  const MeshResult global = run_mesh_pipeline(in, o, {});
+  ASSERT_TRUE(local.ok());
+  ASSERT_GE(local.levels_raised, 1);
+  EXPECT_FALSE(local.refinement.local());
+  EXPECT_EQ(local.tolerance.levels, global.tolerance.levels);
+  ASSERT_EQ(local.mesh.hexes, global.mesh.hexes);
+  ASSERT_EQ(local.mesh.vertices.size(), global.mesh.vertices.size());
+  for (size_t v = 0; v < local.mesh.vertices.size(); ++v) EXPECT_EQ(local.mesh.vertices[v], global.mesh.vertices[v]);
+}
+
 TEST(LocalRefinement, StaysWithinExtraLevels) {
   MeshOptions o = plain(5);
   o.extra_levels = 0;
