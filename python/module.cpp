@@ -127,6 +127,11 @@ PYBIND11_MODULE(_hexref, m) {
       .value("cuboid", api::Scaffold::Cuboid)
       .value("voronoi", api::Scaffold::Voronoi);
   py::enum_<api::Checks>(m, "Checks").value("cheap", api::Checks::Cheap).value("full", api::Checks::Full);
+  py::enum_<api::Pillow>(m, "Pillow")
+      .value("off", api::Pillow::Off)
+      .value("both", api::Pillow::Both)
+      .value("inside", api::Pillow::Inside)
+      .value("outside", api::Pillow::Outside);
 
   py::class_<api::CheckOptions>(m, "CheckOptions")
       .def(py::init<>())

@@ -21,6 +21,7 @@ enum class Split { Adaptive, Uniform };
 enum class Transitions { Auto, Hanging, Templates };
 enum class Scaffold { Auto, Cuboid, Voronoi };  // auto: Voronoi for 2+ side-by-side objects, cuboid when it fails
 enum class Checks { Cheap, Full };              // which invariants run after meshing
+enum class Pillow { Off, Both, Inside, Outside };  // the sides of the interfaces that get a layer (spec/pillowing.md)
 
 // The defaults are `hexref mesh`'s (see `hexref mesh --help` for each option's meaning).
 struct MeshOptions {
@@ -48,7 +49,7 @@ struct MeshOptions {
   bool merge_interior = false;
   double cut_clamp = 0.25;
   int extra_levels = 2;          // how many levels deeper a boundary cell may go than the requested levels
-  bool pillow = false;           // a layer of hexes on both sides of every interface (spec/pillowing.md)
+  Pillow pillow = Pillow::Off;   // a layer of hexes along the interfaces, `--pillow`
   bool local_refinement = true;  // only the surfaces concerned go deeper (false: the whole mesh)
   bool split_tunnels = false;
   bool topology_raise = true;

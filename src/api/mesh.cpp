@@ -39,7 +39,9 @@ MeshRunOptions internal_options(const MeshOptions& o) {
   m.split_tunnels = o.split_tunnels;
   m.topology_raise = o.topology_raise;
   m.local_refinement = o.local_refinement;
-  m.pillow.enabled = o.pillow;
+  m.pillow.enabled = o.pillow != Pillow::Off;
+  m.pillow.inside = o.pillow == Pillow::Both || o.pillow == Pillow::Inside;
+  m.pillow.outside = o.pillow == Pillow::Both || o.pillow == Pillow::Outside;
   m.thin_part_repair = o.thin_part_repair;
   m.snap_factor = o.snap_factor;
   m.max_memory = o.max_memory;
