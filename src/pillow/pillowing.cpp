@@ -26,7 +26,9 @@ bool refuse(PillowStats& stats, const std::string& why) {
   return false;
 }
 
-bool pillow(HexMesh& mesh, const std::vector<int>& parent_region, const PillowOptions& options, PillowStats& stats) {
+// `before`: the hexes as the final split made them (the caller keeps the whole mesh to restore it).
+bool pillow(HexMesh& mesh, const std::vector<Hex>& before, const std::vector<int>& parent_region,
+            const PillowOptions& options, PillowStats& stats) {
   if (!mesh.hanging.empty()) return refuse(stats, "the mesh has hanging nodes");
   if (!options.inside && !options.outside) return refuse(stats, "no side asked for");
   const InterfaceSet iface = interface_quads(mesh, parent_region);
@@ -48,7 +50,6 @@ bool pillow(HexMesh& mesh, const std::vector<int>& parent_region, const PillowOp
     }
   }
   // Each hex at an interface vertex lies on one side of that vertex's interface: it takes the copy.
-  const std::vector<Hex> before = mesh.hexes;
   std::vector<uint32_t> touched;  // hexes that take a copy
   for (size_t e = 0; e < mesh.hexes.size(); ++e) {
     bool takes = false;
@@ -172,7 +173,7 @@ void pillow_interfaces(HexMesh& mesh, const std::vector<int>& parent_region, con
   stats = {};
   if (!options.enabled) return;
   HexMesh original = mesh;
-  if (!pillow(mesh, parent_region, options, stats)) mesh = std::move(original);
+  if (!pillow(mesh, original.hexes, parent_region, options, stats)) mesh = std::move(original);
 }
 
 }  // namespace hexref
