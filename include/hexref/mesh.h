@@ -40,7 +40,7 @@ struct MeshOptions {
   double optimise_target = 0.5;
   int distance_fit = 4;
   int crease_fit = 16;
-  int lift = 30;                 // rounds of the minimum's lift after the crease fit (0: off)
+  int lift = 60;                 // rounds of the minimum's lift after the crease fit (0: off)
   bool features = true;
   bool feature_capture = true;
   double feature_cos = 0.9;      // normals whose cosine is below this make a feature (25.84 degrees)

@@ -33,7 +33,7 @@ const std::vector<OptionSpec> kMeshOptions = with_level_set_options({
     {"--optimise-target", true, "scaled Jacobian below which hexes are optimised (default 0.5)"},
     {"--distance-fit", true, "passes pulling interface vertices farther than the tolerance towards their surface, exact gate (default 4; 0: none)"},
     {"--crease-fit", true, "rounds pulling interface vertices onto the input's creases where these are far from the interface edges, then optimising, exact gate (default 16; 0: none)"},
-    {"--lift", true, "rounds lifting the mesh's minimum scaled Jacobian after the crease fit: the vertices of the hexes near the minimum move where the minimum of their hexes is kept and their mean rises, exact gate (default 30; 0: none)"},
+    {"--lift", true, "rounds lifting the mesh's minimum scaled Jacobian after the crease fit: the vertices of the hexes near the minimum move where the minimum of their hexes is kept and their mean rises, exact gate; where single moves stop, the vertices of tied hexes move together (default 60; 0: none)"},
     {"--features", false, "feature detection and crease rules (default)"},
     {"--no-feature-capture", false, "keep the per-vertex tags; do not put interface edge chains on the input's creases"},
     {"--no-features", false, "no feature detection: every interface vertex uses the surface rule"},
@@ -119,7 +119,7 @@ MeshOptions mesh_options(const Args& args) {
   o.optimise.target = args.number("--optimise-target", 0.5);
   o.distance_fit.passes = args.integer("--distance-fit", 4);
   o.crease_fit.rounds = args.integer("--crease-fit", 16);
-  o.lift.rounds = args.integer("--lift", 30);
+  o.lift.rounds = args.integer("--lift", LiftOptions{}.rounds);
   if (args.has("--features") && args.has("--no-features"))
     throw Error(ErrorKind::BadOption, "give --features or --no-features, not both");
   o.features.enabled = !args.has("--no-features");

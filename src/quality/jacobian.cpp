@@ -129,6 +129,20 @@ double scaled_jacobian(const HexPoints& x) {
   return std::max(best, -1.0);
 }
 
+std::array<double, 9> scaled_jacobian_samples(const HexPoints& x) {
+  std::array<double, 9> out;
+  const HexEdges h = hex_edges(x);
+  for (int c = 0; c < 8; ++c) {
+    double l = 1;
+    const auto e = corner_frame(h, c, l);
+    out[c] = l > 0 ? std::clamp(determinant(e) / l, -1.0, 1.0) : -1;
+  }
+  const auto centre = sample_frames_centre(x);
+  const double l = norm(centre[0]) * norm(centre[1]) * norm(centre[2]);
+  out[8] = l > 0 ? std::clamp(determinant(centre) / l, -1.0, 1.0) : -1;
+  return out;
+}
+
 double condition_number(const HexPoints& x) {
   double worst = 1;
   for (const auto& e : sample_frames(x)) {

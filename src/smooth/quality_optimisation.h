@@ -56,16 +56,26 @@ struct OptimiseStats {
 // directions include the steepest ascent of the minimum of each pair of its lowest hexes (the shortest vector of
 // the segment between their gradients), which is where a tie is broken. Same gate and roles as above, and no hex
 // may end with a condition number or edge ratio above max(its own, the mesh's maximum before the lift).
+// Where a round of single moves moves nothing, the joint moves (smooth/joint_lift.cpp): for each hex within
+// group_margin of the minimum, worst first, the movable corners of it and of its neighbours within group_margin
+// of it (at most 32) move together along the steepest ascent of the minimum of every tied sample (corner or
+// centre) of their lowest hexes (smooth/steepest_ascent.h), crease vertices sliding beside their crease and
+// interface vertices beside their surface; kept when the minimum of all their hexes strictly rises and the same
+// gate passes. Then single moves again. So the run without joint moves is a prefix of the run with them.
 struct LiftOptions {
-  int rounds = 30;       // 0: off
+  int rounds = 60;       // 0: off (a round of single moves that moves nothing, then joint moves, counts one)
   double margin = 0.05;  // hexes below min(target, mesh minimum + margin) are worked on
   double target = 0.5;
-  int repeats = 16;      // moves of one vertex in a row
+  int repeats = 16;      // moves of one vertex (or one group) in a row
+  // The joint moves after each round's single moves (0: none): the groups of the hexes below the mesh's minimum
+  // plus this, each group the movable corners of a hex and of its neighbours within this of it.
+  double group_margin = 0.01;
 };
 
 struct LiftStats {
   int rounds_performed = 0;
   int64_t moves_kept = 0;
+  int64_t group_moves_kept = 0;
   double min_scaled_jacobian_before = 0, min_scaled_jacobian_after = 0;
 };
 

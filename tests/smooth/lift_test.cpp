@@ -131,9 +131,39 @@ TEST(Lift, BundledExamplesNeverLowerTheMinimumAndTheTorusRises) {
   }
 }
 
+// The joint moves (LiftOptions::group_margin) start where the single moves stop, so the run without them is a
+// prefix of the run with them: aiming higher than the default so that the single moves stop below the target, the
+// minimum with joint moves is at least the minimum without, and on these two bundled examples higher (measured:
+// torus 0.586 -> 0.653, two-ellipsoids 0.472 -> 0.569; icosphere and sharp-box rise too); every hex certified.
+TEST(Lift, JointMovesRaiseWhereSingleMovesStop) {
+  for (const std::string& name : {"torus", "two-ellipsoids"}) {
+    SCOPED_TRACE(name);
+    const PipelineInput in = pipeline_input(name, examples::example(name));
+    MeshOptions o;
+    o.levels = 4;
+    o.optimise.target = 0.8;
+    o.lift.rounds = 400;  // to convergence: the prefix argument needs the single moves to stop by themselves
+    o.lift.group_margin = 0;
+    const MeshResult alone = run_mesh_pipeline(in, o, {});
+    o.lift.group_margin = LiftOptions{}.group_margin;
+    const MeshResult both = run_mesh_pipeline(in, o, {});
+    ASSERT_TRUE(alone.ok() && both.ok());
+    ASSERT_LT(alone.lift.rounds_performed, o.lift.rounds);
+    std::printf("%s level 4, target 0.8: single moves %.4f (%lld moves, %d rounds); with joint moves %.4f (%lld "
+                "joint)\n", name.c_str(), alone.min_scaled_jacobian, static_cast<long long>(alone.lift.moves_kept),
+                alone.lift.rounds_performed, both.min_scaled_jacobian,
+                static_cast<long long>(both.lift.group_moves_kept));
+    EXPECT_EQ(alone.lift.group_moves_kept, 0);
+    EXPECT_GE(both.min_scaled_jacobian, alone.min_scaled_jacobian);
+    EXPECT_GT(both.min_scaled_jacobian, alone.min_scaled_jacobian);
+    EXPECT_EQ(both.inverted, 0);
+  }
+}
+
 // Where the sweeps stall on a tie: openmeeg_brain at level 7, the worst hex a cut cell among cut cells (4 smooth
-// interface corners). Measured: the 4 sweeps and the crease fit leave 0.1605 and the lift ends at 0.4532; 100
-// sweeps without the lift end at 0.1611, each still moving something (spec/smoothing.md, S57++).
+// interface corners). Measured: the 4 sweeps and the crease fit leave 0.1605 and the lift ends at the target 0.5
+// (0.4532 before the joint moves); 100 sweeps without the lift end at 0.1611, each still moving something
+// (spec/smoothing.md, S57++).
 TEST(Lift, BrainLevel7RisesWhereTheSweepsStall) {
   const auto dir = testing::shared_meshes_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/data/meshes is not present";
