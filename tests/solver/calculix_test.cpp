@@ -17,7 +17,9 @@
 #include <string>
 #include <vector>
 
+#include "examples/generators.h"
 #include "io/hex_mesh_io.h"
+#include "io/surface_writers.h"
 #include "support/test_support.h"
 
 namespace hexref::testing {
@@ -237,6 +239,31 @@ const Case kSharedCases[] = {{"fandisk.obj", 5, Mode::Templates, Physics::Heat, 
                              {"rocker-arm.obj", 5, Mode::Templates, Physics::Heat, false, true},
                              {"rocker-arm.obj", 5, Mode::Templates, Physics::Elastic, true, true}};  // 85 s here
 INSTANTIATE_TEST_SUITE_P(SharedModels, CalculixPatch, ::testing::ValuesIn(kSharedCases), param_name);
+
+// A locally refined mesh (spec/subdivision.md, Local refinement): a torus whose tube the requested level does
+// not resolve beside a sphere it does; the torus's boundary cells go 2 levels deeper and the sphere's stay, the
+// transitions between them conforming (measured: level 4, 20,712 hexes, 21,463 nodes, object 1 raised by 2).
+TEST(CalculixLocalRefinement, ThinTorusBesideASphere) {
+  if (!have_ccx()) GTEST_SKIP() << "ccx (CalculiX) is not installed: tools/setup installs calculix-ccx";
+  const fs::path dir = scratch_dir("solver-local-refinement");
+  write_surface((dir / "torus.off").string(), examples::torus({-1.2, 0, 0}, 0.8, 0.15, 64, 16));
+  write_surface((dir / "sphere.off").string(), examples::icosphere({1.3, 0, 0}, 0.9, 3));
+  const CommandResult r = run_hexref({"mesh", (dir / "torus.off").string(), (dir / "sphere.off").string(), "-o",
+                                      (dir / "mesh.inp").string(), "--report", (dir / "report.json").string(),
+                                      "--levels", "4", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string report = read_text(dir / "report.json");
+  ASSERT_NE(report.find("\"refined_locally\""), std::string::npos) << "the run was not refined locally";
+  EXPECT_NE(report.find("\"extra_levels_everywhere\": 0"), std::string::npos);
+  EXPECT_TRUE(read_hex_mesh((dir / "mesh.inp").string()).hanging.empty());
+  for (Physics physics : {Physics::Heat, Physics::Elastic}) {
+    const Outcome o = patch_test(dir, "mesh.inp", physics, true);
+    ASSERT_TRUE(o.solved) << "ccx failed:\n" << o.log.substr(0, 4000);
+    std::printf("patch locally refined %s: %zu nodes, max error %.3g of the range\n", physics_name(physics), o.nodes,
+                o.error);
+    EXPECT_LE(o.error, kAgreement);
+  }
+}
 
 // The test can fail: the same adaptive files without their *EQUATION block (hexref's .inp before it had one)
 // are far off, the hanging nodes being free to take any value.
