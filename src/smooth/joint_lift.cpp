@@ -173,6 +173,7 @@ bool Optimiser::try_group_direction(const std::vector<uint32_t>& group, const st
         continue;
       }
       p[j] = place_in_group(group[j], start[j] + (step * length[j] / largest) * move);
+      // Sliding beside a straight crease keeps the distance to it only to rounding: 1e-9 of an edge is allowed.
       if (std::binary_search(guarded_.begin(), guarded_.end(), group[j]) &&
           crease_distance(group[j], p[j]) > crease_before[j] + 1e-9 * length[j])
         allowed = false;
