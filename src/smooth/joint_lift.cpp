@@ -99,33 +99,14 @@ bool Optimiser::lift_group(uint32_t e, const LiftOptions& options, std::vector<d
     if (!(length[j] > 0)) return false;
   }
   // Gradients, in the group's coordinates, of every sample of the low hexes within the margin of f0 (the minimum
-  // is not smooth where samples tie; central differences through place_in_group()).
-  std::vector<std::pair<uint32_t, int>> samples;  // (hex, sample)
+  // is not smooth where samples tie); central differences through place_in_group().
+  std::vector<HexFunction> functions;
   for (uint32_t h : low) {
     const auto s = scaled_jacobian_samples(hex_points(m_, h));
     for (int k = 0; k < 9; ++k)
-      if (s[k] < f0 + options.group_margin) samples.push_back({h, k});
+      if (s[k] < f0 + options.group_margin) functions.push_back({h, k, 0});
   }
-  std::vector<std::vector<double>> gradients(samples.size(), std::vector<double>(3 * n, 0.0));
-  for (size_t j = 0; j < n; ++j) {
-    const uint32_t v = group[j];
-    for (int a = 0; a < 3; ++a) {
-      const double eps = 1e-4 * length[j];
-      Vec3 d;
-      d[a] = eps;
-      const Vec3 plus = place_in_group(v, start[j] + d), minus = place_in_group(v, start[j] - d);
-      for (size_t i = 0; i < samples.size(); ++i) {
-        const Hex& hex = m_.hexes[samples[i].first];
-        if (std::find(hex.begin(), hex.end(), v) == hex.end()) continue;
-        m_.vertices[v] = plus;
-        const double up = scaled_jacobian_samples(hex_points(m_, samples[i].first))[samples[i].second];
-        m_.vertices[v] = minus;
-        const double down = scaled_jacobian_samples(hex_points(m_, samples[i].first))[samples[i].second];
-        m_.vertices[v] = start[j];
-        gradients[i][3 * j + a] = length[j] * (up - down) / (2 * eps);
-      }
-    }
-  }
+  std::vector<std::vector<double>> gradients = function_gradients(group, start, length, functions);
   // First with every vertex of the group; then with the crease vertices held (the steepest ascent seldom follows
   // the crease); then with every interface vertex held (their projection is not smooth across the surface's
   // edges, so their gradients can point where no step rises).
@@ -140,7 +121,58 @@ bool Optimiser::lift_group(uint32_t e, const LiftOptions& options, std::vector<d
     }
     if (held && try_group_direction(group, hexes, start, length, gradients, f0, q)) return true;
   }
-  return false;
+  // Last, when these fail and hexes around are near the gate's shape caps (which refuse steps that squash them):
+  // the caps' headroom (1 - value / cap, where below kCapMargin) joins the functions that must rise, so the
+  // ascent keeps those hexes from getting worse. Only as a fallback: as a function from the start it changed
+  // which moves the lift took everywhere (spec/smoothing.md S57+++).
+  std::vector<HexFunction> capped;
+  for (uint32_t h : hexes) {
+    const HexShape shape = hex_shape(hex_points(m_, h));
+    const double condition_cap = std::max(shape.condition, options_.max_condition);
+    const double ratio_cap = std::max(shape.edge_ratio, options_.max_edge_ratio);
+    if (options_.max_condition > 0 && 1 - shape.condition / condition_cap < kCapMargin)
+      capped.push_back({h, HexFunction::kCondition, condition_cap});
+    if (options_.max_edge_ratio > 0 && 1 - shape.edge_ratio / ratio_cap < kCapMargin)
+      capped.push_back({h, HexFunction::kEdgeRatio, ratio_cap});
+  }
+  if (capped.empty()) return false;
+  functions.insert(functions.end(), capped.begin(), capped.end());
+  gradients = function_gradients(group, start, length, functions);
+  return try_group_direction(group, hexes, start, length, gradients, f0, q);
+}
+
+double Optimiser::function_value(const HexFunction& f) const {
+  const HexPoints x = hex_points(m_, f.hex);
+  if (f.what < HexFunction::kCondition) return scaled_jacobian_samples(x)[f.what];
+  return 1 - (f.what == HexFunction::kCondition ? condition_number(x) : edge_ratio(x)) / f.cap;
+}
+
+std::vector<std::vector<double>> Optimiser::function_gradients(const std::vector<uint32_t>& group,
+                                                               const std::vector<Vec3>& start,
+                                                               const std::vector<double>& length,
+                                                               const std::vector<HexFunction>& functions) {
+  const size_t n = group.size();
+  std::vector<std::vector<double>> gradients(functions.size(), std::vector<double>(3 * n, 0.0));
+  for (size_t j = 0; j < n; ++j) {
+    const uint32_t v = group[j];
+    for (int a = 0; a < 3; ++a) {
+      const double eps = 1e-4 * length[j];
+      Vec3 d;
+      d[a] = eps;
+      const Vec3 plus = place_in_group(v, start[j] + d), minus = place_in_group(v, start[j] - d);
+      for (size_t i = 0; i < functions.size(); ++i) {
+        const Hex& hex = m_.hexes[functions[i].hex];
+        if (std::find(hex.begin(), hex.end(), v) == hex.end()) continue;
+        m_.vertices[v] = plus;
+        const double up = function_value(functions[i]);
+        m_.vertices[v] = minus;
+        const double down = function_value(functions[i]);
+        m_.vertices[v] = start[j];
+        gradients[i][3 * j + a] = length[j] * (up - down) / (2 * eps);
+      }
+    }
+  }
+  return gradients;
 }
 
 // One direction of the joint move (lift_group): the shortest vector of the hull of the gradients, the step

@@ -20,6 +20,17 @@ namespace hexref::detail {
 inline constexpr int32_t kStays = -2, kVolume = -1;  // otherwise: the 0-based object of a movable interface vertex
 inline constexpr size_t kGroupVertices = 32;         // the joint move's largest group
 
+inline constexpr double kCapMargin = 0.05;           // the joint move's caps bind within this of them
+
+// A function of one hex the joint move's ascent raises: a scaled Jacobian sample (0-8: corners, centre), or the
+// headroom 1 - value / cap of its condition number or edge ratio.
+struct HexFunction {
+  static constexpr int kCondition = 9, kEdgeRatio = 10;
+  uint32_t hex;
+  int what;
+  double cap;
+};
+
 class Optimiser {
  public:
   Optimiser(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface, const std::vector<FeatureTag>& tags,
@@ -80,6 +91,14 @@ class Optimiser {
   // place().
   Vec3 place_in_group(uint32_t v, const Vec3& p) const;
 
+  double function_value(const HexFunction& f) const;
+  // The functions' gradients in the group's coordinates, each vertex's part in units of its length (central
+  // differences through place_in_group; the mesh is left as it was).
+  std::vector<std::vector<double>> function_gradients(const std::vector<uint32_t>& group,
+                                                      const std::vector<Vec3>& start,
+                                                      const std::vector<double>& length,
+                                                      const std::vector<HexFunction>& functions);
+
   // The shortest edge of the hexes around v (the joint move's unit for v).
   double shortest_edge(uint32_t v) const;
 
@@ -91,7 +110,8 @@ class Optimiser {
   // The lift's joint move (header): the group's vertices move together along the steepest ascent of the minimum of
   // the lowest hexes around them (the shortest vector of the convex hull of their gradients, each vertex's part in
   // units of its shortest_edge), the step length that most raises the minimum of all their hexes; kept when
-  // that minimum strictly rises, no crease vertex moves away from the creases, and the gate passes.
+  // that minimum strictly rises, no crease vertex moves away from the creases, and the gate passes. Fallbacks: the
+  // crease vertices held, every interface vertex held, then the shape caps' headroom among the functions.
   bool lift_group(uint32_t e, const LiftOptions& options, std::vector<double>& q);
 
   // One direction of the joint move (lift_group): the shortest vector of the hull of the gradients, the step
