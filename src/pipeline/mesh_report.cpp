@@ -162,7 +162,7 @@ nlohmann::json mesh_report_json(const LoadedInput& input, const std::vector<std:
                             {"min_scaled_jacobian_after", op.min_scaled_jacobian_after}};
   const LiftStats& lift = result.lift;
   report["lift"] = {{"rounds_performed", lift.rounds_performed}, {"moves_kept", lift.moves_kept},
-                    {"group_moves_kept", lift.group_moves_kept},
+                    {"group_moves_kept", lift.group_moves_kept}, {"capped_moves_kept", lift.capped_moves_kept},
                     {"min_scaled_jacobian_before", lift.min_scaled_jacobian_before},
                     {"min_scaled_jacobian_after", lift.min_scaled_jacobian_after}};
   if (p.value("pillow", "off") != "off") {

@@ -113,34 +113,24 @@ double longest_over_shortest(const std::array<double, 12>& length) {
 
 }  // namespace
 
-double scaled_jacobian(const HexPoints& x) {
-  const HexEdges h = hex_edges(x);
-  double best = 1;
-  for (int c = 0; c < 8; ++c) {
-    double l = 1;
-    const auto e = corner_frame(h, c, l);
-    if (!(l > 0)) return -1;  // a collapsed edge: degenerate
-    best = std::min(best, determinant(e) / l);
-  }
-  const auto centre = sample_frames_centre(x);
-  const double l = norm(centre[0]) * norm(centre[1]) * norm(centre[2]);
-  if (!(l > 0)) return -1;  // a collapsed axis: degenerate
-  best = std::min(best, determinant(centre) / l);
-  return std::max(best, -1.0);
-}
-
 std::array<double, 9> scaled_jacobian_samples(const HexPoints& x) {
   std::array<double, 9> out;
   const HexEdges h = hex_edges(x);
   for (int c = 0; c < 8; ++c) {
     double l = 1;
     const auto e = corner_frame(h, c, l);
-    out[c] = l > 0 ? std::clamp(determinant(e) / l, -1.0, 1.0) : -1;
+    out[c] = l > 0 ? determinant(e) / l : -1;  // a collapsed edge: degenerate
   }
   const auto centre = sample_frames_centre(x);
   const double l = norm(centre[0]) * norm(centre[1]) * norm(centre[2]);
-  out[8] = l > 0 ? std::clamp(determinant(centre) / l, -1.0, 1.0) : -1;
+  out[8] = l > 0 ? determinant(centre) / l : -1;  // a collapsed axis: degenerate
   return out;
+}
+
+double scaled_jacobian(const HexPoints& x) {
+  double best = 1;
+  for (double s : scaled_jacobian_samples(x)) best = std::min(best, s);
+  return std::max(best, -1.0);
 }
 
 double condition_number(const HexPoints& x) {

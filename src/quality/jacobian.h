@@ -34,8 +34,9 @@ HexPoints hex_points(const HexMesh& mesh, size_t hex);
 // 64 times the tri-linear Jacobian at the centre).
 std::array<double, 9> jacobian_determinants(const HexPoints& x);
 double scaled_jacobian(const HexPoints& x);
-// The 9 samples' scaled determinants (corners 0-7, the centre 8; -1 where degenerate): scaled_jacobian is their
-// minimum (capped at 1), so a search for the minimum's ascent can follow each sample that ties for it.
+// The 9 samples' scaled determinants (corners 0-7, the centre 8; -1 where degenerate; in [-1, 1] up to rounding):
+// scaled_jacobian is their minimum, capped at 1 and floored at -1, so a search for the minimum's ascent can follow
+// each sample that ties for it.
 std::array<double, 9> scaled_jacobian_samples(const HexPoints& x);
 double condition_number(const HexPoints& x);
 double edge_ratio(const HexPoints& x);

@@ -80,13 +80,13 @@ double Optimiser::minimum_of(const std::vector<uint32_t>& hexes) const {
 // the lowest hexes around them (the shortest vector of the convex hull of their gradients, each vertex's part in
 // units of its shortest_edge), the step length that most raises the minimum of all their hexes; kept when
 // that minimum strictly rises, no crease vertex moves away from the creases, and the gate passes.
-bool Optimiser::lift_group(uint32_t e, const LiftOptions& options, std::vector<double>& q) {
+JointMove Optimiser::lift_group(uint32_t e, const LiftOptions& options, std::vector<double>& q) {
   const std::vector<uint32_t> group = group_vertices(e, options.group_margin, q);
-  if (group.size() < 2) return false;  // one vertex: the single moves' business
+  if (group.size() < 2) return JointMove::None;  // one vertex: the single moves' business
   const std::vector<uint32_t> hexes = hexes_around(group);
   double f0 = 2;
   for (uint32_t h : hexes) f0 = std::min(f0, q[h]);
-  if (!(f0 < options.target)) return false;
+  if (!(f0 < options.target)) return JointMove::None;
   std::vector<uint32_t> low;
   for (uint32_t h : hexes)
     if (q[h] < f0 + options.group_margin) low.push_back(h);
@@ -96,7 +96,7 @@ bool Optimiser::lift_group(uint32_t e, const LiftOptions& options, std::vector<d
   for (size_t j = 0; j < n; ++j) {
     start[j] = m_.vertices[group[j]];
     length[j] = shortest_edge(group[j]);
-    if (!(length[j] > 0)) return false;
+    if (!(length[j] > 0)) return JointMove::None;
   }
   // Gradients, in the group's coordinates, of every sample of the low hexes within the margin of f0 (the minimum
   // is not smooth where samples tie); central differences through place_in_group().
@@ -119,7 +119,7 @@ bool Optimiser::lift_group(uint32_t e, const LiftOptions& options, std::vector<d
       for (auto& g : gradients) g[3 * j] = g[3 * j + 1] = g[3 * j + 2] = 0;
       held = true;
     }
-    if (held && try_group_direction(group, hexes, start, length, gradients, f0, q)) return true;
+    if (held && try_group_direction(group, hexes, start, length, gradients, f0, q)) return JointMove::Kept;
   }
   // Last, when these fail and hexes around are near the gate's shape caps (which refuse steps that squash them):
   // the caps' headroom (1 - value / cap, where below kCapMargin) joins the functions that must rise, so the
@@ -135,10 +135,11 @@ bool Optimiser::lift_group(uint32_t e, const LiftOptions& options, std::vector<d
     if (options_.max_edge_ratio > 0 && 1 - shape.edge_ratio / ratio_cap < kCapMargin)
       capped.push_back({h, HexFunction::kEdgeRatio, ratio_cap});
   }
-  if (capped.empty()) return false;
+  if (capped.empty()) return JointMove::None;
   functions.insert(functions.end(), capped.begin(), capped.end());
   gradients = function_gradients(group, start, length, functions);
-  return try_group_direction(group, hexes, start, length, gradients, f0, q);
+  return try_group_direction(group, hexes, start, length, gradients, f0, q) ? JointMove::KeptWithCaps
+                                                                            : JointMove::None;
 }
 
 double Optimiser::function_value(const HexFunction& f) const {

@@ -31,6 +31,9 @@ struct HexFunction {
   double cap;
 };
 
+// What a joint move did: nothing, a move, or a move found only with the shape caps among the functions.
+enum class JointMove { None, Kept, KeptWithCaps };
+
 class Optimiser {
  public:
   Optimiser(HexMesh& mesh, const Box3& domain, const InterfaceSet& iface, const std::vector<FeatureTag>& tags,
@@ -112,10 +115,10 @@ class Optimiser {
   // units of its shortest_edge), the step length that most raises the minimum of all their hexes; kept when
   // that minimum strictly rises, no crease vertex moves away from the creases, and the gate passes. Fallbacks: the
   // crease vertices held, every interface vertex held, then the shape caps' headroom among the functions.
-  bool lift_group(uint32_t e, const LiftOptions& options, std::vector<double>& q);
+  JointMove lift_group(uint32_t e, const LiftOptions& options, std::vector<double>& q);
 
   // One direction of the joint move (lift_group): the shortest vector of the hull of the gradients, the step
-  // lengths 1/4 ... 1/256 of each vertex's mean edge length, the two best kept to be gated.
+  // lengths 1/4 ... 1/4096 of each vertex's unit (shortest_edge), the two best kept to be gated.
   bool try_group_direction(const std::vector<uint32_t>& group, const std::vector<uint32_t>& hexes,
                            const std::vector<Vec3>& start, const std::vector<double>& length,
                            const std::vector<std::vector<double>>& gradients, double f0, std::vector<double>& q);

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdlib>
 
 #include "quality/jacobian.h"
 #include "quality/move_gate.h"
@@ -95,7 +94,12 @@ void Optimiser::lift(const LiftOptions& options, LiftStats& stats) {
     std::sort(tied.begin(), tied.end());
     int64_t joint = 0;
     for (const auto& [quality, e] : tied)
-      for (int r = 0; r < options.repeats && lift_group(e, options, q); ++r) ++joint;
+      for (int r = 0; r < options.repeats; ++r) {
+        const JointMove move = lift_group(e, options, q);
+        if (move == JointMove::None) break;
+        ++joint;
+        stats.capped_moves_kept += move == JointMove::KeptWithCaps;
+      }
     stats.group_moves_kept += joint;
     if (joint == 0) break;
   }

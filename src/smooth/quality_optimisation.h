@@ -76,6 +76,7 @@ struct LiftStats {
   int rounds_performed = 0;
   int64_t moves_kept = 0;
   int64_t group_moves_kept = 0;
+  int64_t capped_moves_kept = 0;  // of these, found only with the shape caps among the ascent's functions
   double min_scaled_jacobian_before = 0, min_scaled_jacobian_after = 0;
 };
 

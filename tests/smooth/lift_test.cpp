@@ -160,6 +160,33 @@ TEST(Lift, JointMovesRaiseWhereSingleMovesStop) {
   }
 }
 
+// The joint moves' last fallback puts the shape caps among the functions the ascent raises: on fandisk at level 6
+// it finds moves there, and neither the condition number nor the edge ratio ends above the mesh's maxima before
+// the lift (the gate's cap; the lift off gives the mesh the lift starts from).
+TEST(Lift, JointMovesWithTheShapeCapsKeepThem) {
+  const auto dir = testing::shared_meshes_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data/meshes is not present";
+  ReadNotes notes;
+  const PipelineInput in = pipeline_input("fandisk", read_surface((dir / "fandisk.obj").string(), notes));
+  MeshOptions o;
+  o.levels = 6;
+  o.lift.rounds = 0;
+  const MeshResult before = run_mesh_pipeline(in, o, {});
+  o.lift.rounds = LiftOptions{}.rounds;
+  const MeshResult after = run_mesh_pipeline(in, o, {});
+  ASSERT_TRUE(before.ok() && after.ok());
+  const JacobianSummary b = summarize_jacobians(before.mesh), a = summarize_jacobians(after.mesh);
+  std::printf("fandisk level 6: minimum %.4f -> %.4f (%lld joint moves, %lld with the caps); max condition %.2f -> "
+              "%.2f, edge ratio %.2f -> %.2f\n", b.min_scaled_jacobian, a.min_scaled_jacobian,
+              static_cast<long long>(after.lift.group_moves_kept), static_cast<long long>(after.lift.capped_moves_kept),
+              b.max_condition, a.max_condition, b.max_edge_ratio, a.max_edge_ratio);
+  EXPECT_GT(after.lift.capped_moves_kept, 0);
+  EXPECT_GT(a.min_scaled_jacobian, b.min_scaled_jacobian);
+  EXPECT_LE(a.max_condition, b.max_condition);
+  EXPECT_LE(a.max_edge_ratio, b.max_edge_ratio);
+  EXPECT_EQ(after.inverted, 0);
+}
+
 // Where the sweeps stall on a tie: openmeeg_brain at level 7, the worst hex a cut cell among cut cells (4 smooth
 // interface corners). Measured: the 4 sweeps and the crease fit leave 0.1605 and the lift ends at the target 0.5
 // (0.4532 before the joint moves); 100 sweeps without the lift end at 0.1611, each still moving something
